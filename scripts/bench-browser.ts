@@ -5,6 +5,7 @@
  * - The same on the sphere view.
  * - Time from navigation to the first drawn figure on loopback.
  * - Lighthouse (performance, accessibility, best practices), mobile and desktop presets.
+ * `npm run bench:browser -- --quick` measures the interaction only (no load times, no Lighthouse).
  */
 import * as chromeLauncher from 'chrome-launcher';
 import lighthouse from 'lighthouse';
@@ -98,10 +99,11 @@ const report = (what: string, d: { updates: number[]; long: number[] }) => {
   await page.context().close();
 }
 
+const quick = process.argv.includes('--quick');
 // Time to the first drawn figure, over 10 loads.
 const firsts: number[] = [];
 const fcps: number[] = [];
-for (let i = 0; i < 10; i++) {
+for (let i = 0; i < (quick ? 0 : 10); i++) {
   const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
   const page = await context.newPage();
   await page.goto(`${url}#a=0&b=120`);
@@ -116,10 +118,10 @@ for (let i = 0; i < 10; i++) {
 await browser.close();
 
 // Lighthouse, against the same loopback server.
-const chrome = await chromeLauncher.launch({ chromePath: CHROMIUM, chromeFlags: ['--headless=new', ...BROWSER_ARGS] });
+const chrome = quick ? null : await chromeLauncher.launch({ chromePath: CHROMIUM, chromeFlags: ['--headless=new', ...BROWSER_ARGS] });
 const lh: string[] = [];
-for (const preset of ['mobile', 'desktop'] as const) {
-  const result = await lighthouse(url, { port: chrome.port, output: 'json', logLevel: 'error', onlyCategories: ['performance', 'accessibility', 'best-practices'] },
+for (const preset of quick ? [] : ['mobile', 'desktop'] as const) {
+  const result = await lighthouse(url, { port: chrome!.port, output: 'json', logLevel: 'error', onlyCategories: ['performance', 'accessibility', 'best-practices'] },
     preset === 'desktop' ? (desktopConfig as never) : undefined);
   const c = result!.lhr.categories;
   const score = (k: string) => Math.round((c[k]?.score ?? 0) * 100);
@@ -132,7 +134,7 @@ for (const preset of ['mobile', 'desktop'] as const) {
     }
   }
 }
-await chrome.kill();
+await chrome?.kill();
 server.close();
 
 console.log('\nMain-thread time per store update (ms); long tasks (> 50 ms)');
@@ -141,7 +143,7 @@ console.log('|------------------------------------|---------|--------|--------|-
 for (const r of rows) console.log(r);
 const f = stats(firsts);
 const p = stats(fcps);
-console.log(`\nNavigation to first drawn figure (10 loads, loopback): median ${f.p50.toFixed(0)} ms, max ${f.max.toFixed(0)} ms (goal ≤ 1000 ms); first contentful paint median ${p.p50.toFixed(0)} ms`);
-console.log('\n| run                | performance | accessibility | best practices | FCP | LCP | TBT |');
-console.log('|--------------------|-------------|---------------|----------------|-----|-----|-----|');
+if (!quick) console.log(`\nNavigation to first drawn figure (10 loads, loopback): median ${f.p50.toFixed(0)} ms, max ${f.max.toFixed(0)} ms (goal ≤ 1000 ms); first contentful paint median ${p.p50.toFixed(0)} ms`);
+if (!quick) console.log('\n| run                | performance | accessibility | best practices | FCP | LCP | TBT |');
+if (!quick) console.log('|--------------------|-------------|---------------|----------------|-----|-----|-----|');
 for (const l of lh) console.log(l);

@@ -9,7 +9,7 @@ import type { ModelSource } from '../state/model';
 import type { StateKey } from '../state/schema';
 import type { Store } from '../state/store';
 import { tr, type MessageKey } from '../i18n';
-import { el, on, setText } from '../ui/dom';
+import { el, on, setAttr, setText } from '../ui/dom';
 import { ownsKey } from '../ui/keys';
 import { createFollower, pitchOf, planTrace, scheduleTrace, PAN_WIDTH, type Follower, type Playing, type TracePlan } from './audio';
 import { describeScene, liveFacts, liveSentence } from './describe';
@@ -147,7 +147,7 @@ export function mountA11y(hosts: A11yHosts, store: Store, model: ModelSource, vo
       e.preventDefault();
       const target = hosts.figure();
       if (!target) return;
-      if (!target.hasAttribute('tabindex')) target.setAttribute('tabindex', '-1');
+      if (!target.hasAttribute('tabindex')) setAttr(target, 'tabindex', '-1');
       target.focus();
       target.scrollIntoView({ block: 'nearest' });
     }),
@@ -192,20 +192,20 @@ export function mountA11y(hosts: A11yHosts, store: Store, model: ModelSource, vo
     const L = s.lang;
     if (!changed || changed.has('lang')) {
       setText(skip, tr(L, 'app.skip'));
-      box.setAttribute('aria-label', tr(L, 'a11y.tools'));
+      setAttr(box, 'aria-label', tr(L, 'a11y.tools'));
       setText(describeBtn, tr(L, 'a11y.describe'));
       describeBtn.title = tr(L, 'a11y.describeTitle');
       setText(hearDelta, '♪ δ(t)');
-      hearDelta.setAttribute('aria-label', tr(L, 'a11y.hearDelta'));
+      setAttr(hearDelta, 'aria-label', tr(L, 'a11y.hearDelta'));
       hearDelta.title = tr(L, 'a11y.hearDelta');
       setText(hearError, '♪ ε(Ω)');
-      hearError.setAttribute('aria-label', tr(L, 'a11y.hearError'));
+      setAttr(hearError, 'aria-label', tr(L, 'a11y.hearError'));
       hearError.title = tr(L, 'a11y.hearError');
       setText(tone.text, tr(L, 'a11y.tone'));
       tone.label.title = tr(L, 'a11y.toneTitle');
       setText(speak.text, tr(L, 'a11y.voice'));
       setText(hearHelp, tr(L, 'a11y.playing', { curve: 'δ(t) / ε(Ω)', level: `${tr(L, 'a11y.levelZero')} / ${tr(L, 'a11y.levelTol')}` }));
-      if (!description.hidden && changed) description.textContent = describeScene(L, d);
+      if (!description.hidden && changed) setText(description, describeScene(L, d));
     }
     tone.input.checked = s.tone;
     speak.input.checked = s.voice;
@@ -224,7 +224,7 @@ export function mountA11y(hosts: A11yHosts, store: Store, model: ModelSource, vo
   };
   render(model.get(), null);
   // the first sentence is in place for a screen reader that reads the region, but not announced
-  live.textContent = liveSentence(model.get().state.lang, liveFacts(model.get()));
+  setText(live, liveSentence(model.get().state.lang, liveFacts(model.get())));
   offs.push(model.subscribe(render));
 
   return {

@@ -8,7 +8,7 @@ import type { Model } from '../state/derive';
 import type { ModelSource } from '../state/model';
 import type { Store } from '../state/store';
 import { tr } from '../i18n';
-import { el, on, setAttr } from '../ui/dom';
+import { el, on, setAttr, setText } from '../ui/dom';
 import { lonLat, spherePointPatch, sphereValueText } from './describe';
 
 export interface SphereHandles {
@@ -40,14 +40,14 @@ export function mountSphereHandles(host: HTMLElement, store: Store, model: Model
     const L = s.lang;
     const omega = (m.sphere.omega * 180) / Math.PI;
     setAttr(help, 'data-lang', L);
-    help.textContent = tr(L, 'a11y.sphereKeys');
+    setText(help, tr(L, 'a11y.sphereKeys'));
     handles.forEach((h, i) => {
       const name = i === 0 ? 'A' : 'B';
       const p = i === 0 ? s.sa : s.sb;
       setAttr(h, 'aria-label', tr(L, 'a11y.sphereHandle', { name }));
       setAttr(h, 'aria-valuenow', String(Math.round(lonLat(p).lon * 10) / 10));
       setAttr(h, 'aria-valuetext', sphereValueText(L, name, p, omega));
-      if (!positioned) h.textContent = name;
+      if (!positioned) setText(h, name);
     });
   };
   render(model.get());

@@ -8,7 +8,7 @@ import type { Model } from '../state/derive';
 import type { ModelSource } from '../state/model';
 import { linkFor, DEFAULTS, type Lang, type State } from '../state/schema';
 import type { Store } from '../state/store';
-import { el, on } from '../ui/dom';
+import { el, on, setText } from '../ui/dom';
 import { check, EXERCISES, type Exercise, type Verdict } from './exercises';
 import type { ExerciseId } from './ids';
 import type { ProgressStore } from './progress';
@@ -57,21 +57,21 @@ export function mountExercises(store: Store, model: ModelSource, progress: Progr
   const setStatus = (c: Card, v: Verdict | null) => {
     if (!v) {
       delete c.root.dataset.exerciseStatus;
-      c.badge.textContent = '';
-      c.feedback.textContent = '';
+      setText(c.badge, '');
+      setText(c.feedback, '');
       c.feedback.className = 'ex-feedback';
       return;
     }
-    c.feedback.textContent = verdictText(c.ex, v, T, lang);
+    setText(c.feedback, verdictText(c.ex, v, T, lang));
     c.feedback.className = `ex-feedback ${v.status}`;
     if (v.status === 'invalid') return; // an unreadable answer is not an attempt
     c.root.dataset.exerciseStatus = v.status;
-    c.badge.textContent = T.status[v.status];
+    setText(c.badge, T.status[v.status]);
   };
 
   const updateSummary = () => {
     const done = EXERCISES.filter((e) => progress.get(e.id)?.status === 'correct').length;
-    summary.textContent = fill(T.progress, { done: String(done), total: String(EXERCISES.length) });
+    setText(summary, fill(T.progress, { done: String(done), total: String(EXERCISES.length) }));
   };
 
   const submit = (c: Card): Verdict => {
@@ -89,7 +89,7 @@ export function mountExercises(store: Store, model: ModelSource, progress: Progr
     }
     setStatus(c, v);
     if (v.status !== 'invalid') progress.record(c.ex.id, { status: v.status, answer });
-    clearNote.textContent = '';
+    setText(clearNote, '');
     updateSummary();
     return v;
   };
@@ -174,7 +174,7 @@ export function mountExercises(store: Store, model: ModelSource, progress: Progr
     for (const c of cards) {
       if (c.ex.kind !== 'state' || !c.live) continue;
       const text = `${T.now}: ${fill(T.items[c.ex.id].live, c.ex.live(m, lang))}`;
-      if (c.live.textContent !== text) c.live.textContent = text;
+      if (c.live.textContent !== text) setText(c.live, text);
     }
   };
 
@@ -195,7 +195,7 @@ export function mountExercises(store: Store, model: ModelSource, progress: Progr
           for (const r of c.radios) r.checked = false;
         }
         updateSummary();
-        clearNote.textContent = T.cleared;
+        setText(clearNote, T.cleared);
       } else if (b.dataset.action === 'ex-setup') {
         const c = cards.find((k) => k.root.contains(b));
         if (!c) return;

@@ -230,6 +230,6 @@ export function mountLesson(host: HTMLElement, store: Store, model: ModelSource,
   update(model.get());
   const stopTour = tourHost ? mountTour(tourHost, store, model, LESSONS, exercises) : () => {};
   const stopPrint = mountTeacherPrint(article);
-  const unsub = model.subscribe((d, changed) => { if (!(changed.size <= 2 && [...changed].every((k) => k === 'playing' || k === 'speed'))) update(d); });
+  const unsub = model.subscribe((d, changed) => { if (!(changed.size <= 2 && [...changed].every((k) => k === 'playing' || k === 'speed'))) update(d); }, { drawsInto: article });
   return () => { off(); unsub(); stopTour(); stopPrint(); exercises.dispose(); article.remove(); };
 }

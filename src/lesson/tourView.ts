@@ -8,7 +8,7 @@ import type { Model } from '../state/derive';
 import type { ModelSource } from '../state/model';
 import type { Lang } from '../state/schema';
 import type { Store } from '../state/store';
-import { el, on } from '../ui/dom';
+import { el, on, setAttr, setText } from '../ui/dom';
 import { EXERCISES, exerciseById, type Exercise } from './exercises';
 import { fill, type ExercisesView } from './exerciseView';
 import { TOUR, sceneOf, takenOver, tourPatch } from './tour';
@@ -59,7 +59,7 @@ export function mountTour(
     const stage = document.getElementById('stage');
     const now = stage && wanted.length ? wanted.flatMap((sel) => [...stage.querySelectorAll(sel)]) : [];
     for (const e of highlighted) if (!now.includes(e)) e.removeAttribute(HIGHLIGHT);
-    for (const e of now) if (!e.hasAttribute(HIGHLIGHT)) e.setAttribute(HIGHLIGHT, '');
+    for (const e of now) if (!e.hasAttribute(HIGHLIGHT)) setAttr(e, HIGHLIGHT, '');
     highlighted = now;
   };
   // views mount lazily (3-D) and rebuild parts of their DOM: highlight whatever matches once they settle
@@ -67,8 +67,15 @@ export function mountTour(
   const observer = typeof MutationObserver === 'function'
     ? new MutationObserver(() => { if (wanted.length && !raf) raf = requestAnimationFrame(() => { raf = 0; applyHighlights(); }); })
     : null;
-  const stageEl = document.getElementById('stage');
-  if (stageEl) observer?.observe(stageEl, { childList: true, subtree: true });
+  // observed only while a step points at something: every text a view rewrites is a childList mutation,
+  // and recording those while the reader drags would cost every frame for nothing
+  let watching = false;
+  const setWanted = (list: readonly string[]) => {
+    wanted = list;
+    const stageEl = document.getElementById('stage');
+    if (list.length && !watching && stageEl && observer) { observer.observe(stageEl, { childList: true, subtree: true }); watching = true; }
+    if (!list.length && watching) { observer?.disconnect(); watching = false; }
+  };
 
   // the stage makes room for the strip (lesson.css reads --tour-h while the page has the class `touring`)
   const root = document.documentElement;
@@ -94,10 +101,10 @@ export function mountTour(
     mode = s.tour > 0 ? 'tour' : exercise?.kind === 'state' ? 'exercise' : 'off';
     showStrip(mode !== 'off');
     strip.dataset.mode = mode;
-    close.setAttribute('aria-label', mode === 'tour' ? T.tour.close : T.exercises.close);
+    setAttr(close, 'aria-label', mode === 'tour' ? T.tour.close : T.exercises.close);
     close.title = close.getAttribute('aria-label')!;
     if (mode === 'off') {
-      wanted = [];
+      setWanted([]);
       applyHighlights();
       delete strip.dataset.tourStep;
       return;
@@ -105,19 +112,19 @@ export function mountTour(
     if (mode === 'exercise' && exercise) {
       const item = T.exercises.items[exercise.id];
       const values = exercise.values(s.lang);
-      strip.setAttribute('aria-label', T.exercises.title);
-      count.textContent = fill(T.exercises.one, { n: String(EXERCISES.indexOf(exercise) + 1), total: String(EXERCISES.length) });
-      title.textContent = item.title;
-      body.textContent = fill(item.question, values);
+      setAttr(strip, 'aria-label', T.exercises.title);
+      setText(count, fill(T.exercises.one, { n: String(EXERCISES.indexOf(exercise) + 1), total: String(EXERCISES.length) }));
+      setText(title, item.title);
+      setText(body, fill(item.question, values));
       exploring.hidden = true;
       live.hidden = false;
-      if (exercise.kind === 'state') live.textContent = `${T.exercises.now}: ${fill(item.live, exercise.live(m, s.lang))}`;
+      if (exercise.kind === 'state') setText(live, `${T.exercises.now}: ${fill(item.live, exercise.live(m, s.lang))}`);
       back.hidden = next.hidden = true;
       dots.hidden = true;
       checkBtn.hidden = toExercise.hidden = false;
-      checkBtn.textContent = T.exercises.checkFigure;
-      toExercise.textContent = T.exercises.backToExercise;
-      wanted = [];
+      setText(checkBtn, T.exercises.checkFigure);
+      setText(toExercise, T.exercises.backToExercise);
+      setWanted([]);
       applyHighlights();
       delete strip.dataset.tourStep;
       return;
@@ -126,31 +133,31 @@ export function mountTour(
     const step = TOUR[n - 1]!;
     const words = T.tour.steps[step.id];
     const values = step.values?.(s.lang) ?? {};
-    if (strip.dataset.tourStep !== String(n)) feedback.textContent = '';
+    if (strip.dataset.tourStep !== String(n)) setText(feedback, '');
     strip.dataset.tourStep = String(n);
-    strip.setAttribute('aria-label', T.tour.label);
-    count.textContent = fill(T.tour.stepOf, { n: String(n), total: String(TOUR.length) });
-    title.textContent = fill(words.title, values);
-    body.textContent = fill(words.body, values);
+    setAttr(strip, 'aria-label', T.tour.label);
+    setText(count, fill(T.tour.stepOf, { n: String(n), total: String(TOUR.length) }));
+    setText(title, fill(words.title, values));
+    setText(body, fill(words.body, values));
     const over = applied === n && takenOver(s, n);
     strip.classList.toggle('taken-over', over);
     exploring.hidden = !over;
-    exploringText.textContent = fill(T.tour.exploring, { n: String(n) });
-    resume.textContent = T.tour.resume;
+    setText(exploringText, fill(T.tour.exploring, { n: String(n) }));
+    setText(resume, T.tour.resume);
     live.hidden = true;
-    feedback.textContent = '';
+    setText(feedback, '');
     back.hidden = next.hidden = false;
     dots.hidden = false;
     checkBtn.hidden = toExercise.hidden = true;
-    back.textContent = T.tour.back;
+    setText(back, T.tour.back);
     back.disabled = n <= 1;
-    next.textContent = n >= TOUR.length ? T.tour.finish : T.tour.next;
+    setText(next, n >= TOUR.length ? T.tour.finish : T.tour.next);
     dotButtons.forEach((b, i) => {
-      b.setAttribute('aria-label', fill(T.tour.stepOf, { n: String(i + 1), total: String(TOUR.length) }) + ': ' + fill(T.tour.steps[TOUR[i]!.id].title, TOUR[i]!.values?.(s.lang) ?? {}));
-      if (i + 1 === n) b.setAttribute('aria-current', 'step');
+      setAttr(b, 'aria-label', fill(T.tour.stepOf, { n: String(i + 1), total: String(TOUR.length) }) + ': ' + fill(T.tour.steps[TOUR[i]!.id].title, TOUR[i]!.values?.(s.lang) ?? {}));
+      if (i + 1 === n) setAttr(b, 'aria-current', 'step');
       else b.removeAttribute('aria-current');
     });
-    wanted = over ? [] : step.highlight;
+    setWanted(over ? [] : step.highlight);
     applyHighlights();
     // a link or the address bar moved the tour: set that step's scene, once the flush is over
     if (applied !== n) {
@@ -173,7 +180,7 @@ export function mountTour(
         case 'tour-close': store.set(s.tour > 0 ? { tour: 0, playing: false } : { ex: '' }); break;
         case 'ex-check-figure': if (exercise) {
           const v = exercises.checkFigure(exercise.id);
-          feedback.textContent = v.text;
+          setText(feedback, v.text);
           feedback.className = `ex-feedback ${v.status}`;
         } break;
         case 'ex-open': if (exercise) exercises.open(exercise.id, true); break;
@@ -194,7 +201,7 @@ export function mountTour(
     sizer?.disconnect();
     showStrip(false);
     cancelAnimationFrame(raf);
-    wanted = [];
+    setWanted([]);
     applyHighlights();
     strip.remove();
   };

@@ -6,7 +6,7 @@ import { scaleLinear } from 'd3-scale';
 import { line } from 'd3-shape';
 import { createFrame, H, MARGIN, pathCache, W, type Frame } from './frame';
 import type { XY } from '../math/curves';
-import { px, setAttr, svgEl } from '../ui/dom';
+import { px, setAttr, setText, svgEl } from '../ui/dom';
 
 export interface DeltaPlotData {
   family: Array<{ omega: number; points: XY[] }>;
@@ -76,47 +76,47 @@ export function createDeltaPlot(svg: SVGSVGElement): DeltaPlot {
       if (frameChanged) {
       frame.setAxes(x, y, d.fx, d.fy, [0, 0.25, 0.5, 0.75, 1], 6);
       frame.setTitles(d.xTitle, d.yTitle);
-      zero.setAttribute('x1', px(x(0))); zero.setAttribute('x2', px(x(1)));
-      zero.setAttribute('y1', px(y(0))); zero.setAttribute('y2', px(y(0)));
+      setAttr(zero, 'x1', px(x(0))); setAttr(zero, 'x2', px(x(1)));
+      setAttr(zero, 'y1', px(y(0))); setAttr(zero, 'y2', px(y(0)));
       while (familyG.childElementCount < d.family.length * 2) {
         familyG.append(svgEl('path', { class: 'curve-family' }), svgEl('text', { class: 'family-label' }));
       }
       d.family.forEach((f, i) => {
         const p = familyG.children[2 * i] as SVGPathElement;
         const t = familyG.children[2 * i + 1] as SVGTextElement;
-        p.setAttribute('d', paths(f.points));
+        setAttr(p, 'd', paths(f.points));
         p.dataset.omega = String(f.omega);
         // Alternate labels between the peak (above) and the trough (below), so neighbours never collide.
         const up = i % 2 === 0;
         const ext = f.points.reduce((a, b) => ((up ? b.y > a.y : b.y < a.y) ? b : a));
-        t.setAttribute('x', px(x(ext.x) + (up ? -3 : 3)));
-        t.setAttribute('y', px(y(ext.y) + (up ? -5 : 15)));
-        t.setAttribute('text-anchor', up ? 'end' : 'start');
-        t.textContent = d.familyLabel(f.omega);
+        setAttr(t, 'x', px(x(ext.x) + (up ? -3 : 3)));
+        setAttr(t, 'y', px(y(ext.y) + (up ? -5 : 15)));
+        setAttr(t, 'text-anchor', up ? 'end' : 'start');
+        setText(t, d.familyLabel(f.omega));
       });
       }
       // the family label equal to the current Ω is hidden (the bold curve is labelled by the readouts)
-      d.family.forEach((f, i) => familyG.children[2 * i + 1]!.setAttribute('visibility', Math.abs(f.omega - d.omegaDeg) < 0.5 ? 'hidden' : 'visible'));
+      d.family.forEach((f, i) => setAttr(familyG.children[2 * i + 1]!, 'visibility', Math.abs(f.omega - d.omegaDeg) < 0.5 ? 'hidden' : 'visible'));
       setAttr(current, 'd', d.current ? paths(d.current) : '');
       const ok = d.current !== null;
-      const vis = (e: Element, v: boolean) => e.setAttribute('visibility', v ? 'visible' : 'hidden');
+      const vis = (e: Element, v: boolean) => setAttr(e, 'visibility', v ? 'visible' : 'hidden');
       for (const e of [peakV, peakH, peakText, marker]) vis(e, ok);
-      marker.setAttribute('cx', px(x(d.t)));
-      marker.setAttribute('cy', px(y(d.delta)));
-      peakV.setAttribute('x1', px(x(d.tStar))); peakV.setAttribute('x2', px(x(d.tStar)));
-      peakV.setAttribute('y1', px(y(0))); peakV.setAttribute('y2', px(y(d.epsilon)));
-      peakH.setAttribute('x1', px(x(0))); peakH.setAttribute('x2', px(x(d.tStar)));
-      peakH.setAttribute('y1', px(y(d.epsilon))); peakH.setAttribute('y2', px(y(d.epsilon)));
+      setAttr(marker, 'cx', px(x(d.t)));
+      setAttr(marker, 'cy', px(y(d.delta)));
+      setAttr(peakV, 'x1', px(x(d.tStar))); setAttr(peakV, 'x2', px(x(d.tStar)));
+      setAttr(peakV, 'y1', px(y(0))); setAttr(peakV, 'y2', px(y(d.epsilon)));
+      setAttr(peakH, 'x1', px(x(0))); setAttr(peakH, 'x2', px(x(d.tStar)));
+      setAttr(peakH, 'y1', px(y(d.epsilon))); setAttr(peakH, 'y2', px(y(d.epsilon)));
       // The annotation sits in the empty upper-right quadrant; the dashed guides point at the peak.
-      peakText.setAttribute('x', px(x(0.97)));
-      peakText.setAttribute('y', px(MARGIN.top + 14));
-      peakText.setAttribute('text-anchor', 'end');
-      peakText.textContent = d.peakLabel;
-      centre.setAttribute('cx', px(x(0.5)));
-      centre.setAttribute('cy', px(y(0)));
-      centreText.setAttribute('x', px(x(0.5) - 8));
-      centreText.setAttribute('y', px(y(0) + 20));
-      centreText.textContent = d.centreLabel;
+      setAttr(peakText, 'x', px(x(0.97)));
+      setAttr(peakText, 'y', px(MARGIN.top + 14));
+      setAttr(peakText, 'text-anchor', 'end');
+      setText(peakText, d.peakLabel);
+      setAttr(centre, 'cx', px(x(0.5)));
+      setAttr(centre, 'cy', px(y(0)));
+      setAttr(centreText, 'x', px(x(0.5) - 8));
+      setAttr(centreText, 'y', px(y(0) + 20));
+      setText(centreText, d.centreLabel);
     },
   };
 }

@@ -6,7 +6,7 @@ import { scaleLinear, scaleLog, type ScaleContinuousNumeric } from 'd3-scale';
 import { line } from 'd3-shape';
 import { createFrame, H, MARGIN, pathCache, W } from './frame';
 import type { XY } from '../math/curves';
-import { px, setAttr, setTextWithSubscripts, svgEl } from '../ui/dom';
+import { px, setAttr, setText, setTextWithSubscripts, svgEl } from '../ui/dom';
 
 export interface ErrorPlotData {
   curve: XY[];
@@ -41,7 +41,7 @@ export function createErrorPlot(svg: SVGSVGElement): ErrorPlot {
     x: String(MARGIN.left), y: String(MARGIN.top), width: String(W - MARGIN.left - MARGIN.right),
     height: String(H - MARGIN.top - MARGIN.bottom),
   }));
-  frame.marks.setAttribute('clip-path', `url(#${clip.id})`);
+  setAttr(frame.marks, 'clip-path', `url(#${clip.id})`);
   const curve = frame.marks.appendChild(svgEl('path', { class: 'curve-current nlerp-stroke', 'data-plot': 'epsilon' }));
   const stairs = frame.marks.appendChild(svgEl('path', { class: 'curve-stairs piecewise-stroke', 'data-plot': 'stairs' }));
   const tol = frame.over.appendChild(svgEl('line', { class: 'tol-line', 'data-plot': 'tolerance' }));
@@ -55,7 +55,7 @@ export function createErrorPlot(svg: SVGSVGElement): ErrorPlot {
   let lastFrame = '';
   let paths = pathCache<XY[]>(() => '');
   let y: ScaleContinuousNumeric<number, number> = scaleLinear();
-  const vis = (e: Element, v: boolean) => e.setAttribute('visibility', v ? 'visible' : 'hidden');
+  const vis = (e: Element, v: boolean) => setAttr(e, 'visibility', v ? 'visible' : 'hidden');
 
   return {
     update(d) {
@@ -87,36 +87,36 @@ export function createErrorPlot(svg: SVGSVGElement): ErrorPlot {
       vis(tolText, d.tolerance !== null);
       if (d.tolerance !== null) {
         const ty = Y(d.tolerance);
-        tol.setAttribute('x1', px(x(0))); tol.setAttribute('x2', px(x(180)));
-        tol.setAttribute('y1', px(ty)); tol.setAttribute('y2', px(ty));
-        tolText.setAttribute('x', px(x(180) - 4));
-        tolText.setAttribute('y', px(ty - 6));
-        tolText.textContent = d.tolLabel;
+        setAttr(tol, 'x1', px(x(0))); setAttr(tol, 'x2', px(x(180)));
+        setAttr(tol, 'y1', px(ty)); setAttr(tol, 'y2', px(ty));
+        setAttr(tolText, 'x', px(x(180) - 4));
+        setAttr(tolText, 'y', px(ty - 6));
+        setText(tolText, d.tolLabel);
       }
       const om = d.omegaMax !== null && d.omegaMax < 180;
       vis(omax, om);
       vis(omaxText, om);
       if (om) {
-        omax.setAttribute('x1', px(x(d.omegaMax!))); omax.setAttribute('x2', px(x(d.omegaMax!)));
-        omax.setAttribute('y1', px(y.range()[0]!)); omax.setAttribute('y2', px(MARGIN.top));
+        setAttr(omax, 'x1', px(x(d.omegaMax!))); setAttr(omax, 'x2', px(x(d.omegaMax!)));
+        setAttr(omax, 'y1', px(y.range()[0]!)); setAttr(omax, 'y2', px(MARGIN.top));
         // right of the line, or left of it when the label would run past the plot's right edge
         const left = x(d.omegaMax!) > MARGIN.left + 0.62 * (W - MARGIN.left - MARGIN.right);
-        omaxText.setAttribute('text-anchor', left ? 'end' : 'start');
-        omaxText.setAttribute('x', px(x(d.omegaMax!) + (left ? -5 : 5)));
-        omaxText.setAttribute('y', px(MARGIN.top + 14));
+        setAttr(omaxText, 'text-anchor', left ? 'end' : 'start');
+        setAttr(omaxText, 'x', px(x(d.omegaMax!) + (left ? -5 : 5)));
+        setAttr(omaxText, 'y', px(MARGIN.top + 14));
         setTextWithSubscripts(omaxText, d.omegaMaxLabel); // Ω with a real subscript “max”
       }
       const now = d.omegaDeg !== null && d.current !== null;
       for (const e of [nowLine, nowDot]) vis(e, now);
       vis(nowAfter, now && d.currentAfter !== null);
       if (now) {
-        nowLine.setAttribute('x1', px(x(d.omegaDeg!))); nowLine.setAttribute('x2', px(x(d.omegaDeg!)));
-        nowLine.setAttribute('y1', px(y.range()[0]!)); nowLine.setAttribute('y2', px(MARGIN.top));
-        nowDot.setAttribute('cx', px(x(d.omegaDeg!)));
-        nowDot.setAttribute('cy', px(Y(d.current!)));
+        setAttr(nowLine, 'x1', px(x(d.omegaDeg!))); setAttr(nowLine, 'x2', px(x(d.omegaDeg!)));
+        setAttr(nowLine, 'y1', px(y.range()[0]!)); setAttr(nowLine, 'y2', px(MARGIN.top));
+        setAttr(nowDot, 'cx', px(x(d.omegaDeg!)));
+        setAttr(nowDot, 'cy', px(Y(d.current!)));
         if (d.currentAfter !== null) {
-          nowAfter.setAttribute('x', px(x(d.omegaDeg!) - 5.5));
-          nowAfter.setAttribute('y', px(Y(d.currentAfter) - 5.5));
+          setAttr(nowAfter, 'x', px(x(d.omegaDeg!) - 5.5));
+          setAttr(nowAfter, 'y', px(Y(d.currentAfter) - 5.5));
         }
       }
     },

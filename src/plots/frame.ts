@@ -2,7 +2,7 @@
 import { axisBottom, axisLeft } from 'd3-axis';
 import type { ScaleContinuousNumeric } from 'd3-scale';
 import { select } from 'd3-selection';
-import { svgEl } from '../ui/dom';
+import { setAttr, setText, svgEl } from '../ui/dom';
 
 export const W = 480;
 export const H = 300;
@@ -20,7 +20,7 @@ export interface Frame {
 }
 
 export function createFrame(svg: SVGSVGElement): Frame {
-  svg.setAttribute('viewBox', `0 0 ${W} ${H}`);
+  setAttr(svg, 'viewBox', `0 0 ${W} ${H}`);
   const grid = svg.appendChild(svgEl('g', { class: 'grid' }));
   const gx = svg.appendChild(svgEl('g', { class: 'axis axis-x', transform: `translate(0,${H - MARGIN.bottom})` }));
   const gy = svg.appendChild(svgEl('g', { class: 'axis axis-y', transform: `translate(${MARGIN.left},0)` }));
@@ -45,15 +45,15 @@ export function createFrame(svg: SVGSVGElement): Frame {
       while (grid.childElementCount < ticks.length) grid.append(svgEl('line', { class: 'grid-line' }));
       ticks.forEach((v, i) => {
         const l = grid.children[i]!;
-        l.setAttribute('x1', String(MARGIN.left));
-        l.setAttribute('x2', String(W - MARGIN.right));
-        l.setAttribute('y1', String(Math.round(y(v) * 100) / 100));
-        l.setAttribute('y2', String(Math.round(y(v) * 100) / 100));
+        setAttr(l, 'x1', String(MARGIN.left));
+        setAttr(l, 'x2', String(W - MARGIN.right));
+        setAttr(l, 'y1', String(Math.round(y(v) * 100) / 100));
+        setAttr(l, 'y2', String(Math.round(y(v) * 100) / 100));
       });
     },
     setTitles(x, y) {
-      tx.textContent = x;
-      ty.textContent = y;
+      setText(tx, x);
+      setText(ty, y);
     },
   };
 }

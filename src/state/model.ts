@@ -8,9 +8,21 @@ import type { Store } from './store';
 
 export type ModelListener = (model: Model, changed: Changed) => void;
 
+export interface SubscribeOptions {
+  /**
+   * The element the listener draws into. While it is off screen (scrolled away, or not displayed) its
+   * updates are gathered and drawn in the browser's idle time, at most CATCH_UP_MS later, instead of in the
+   * frame that answers the reader's drag; as it comes on screen it catches up at once.
+   */
+  drawsInto?: Element;
+}
+
+/** The longest an off-screen view waits for idle time before it catches up anyway. */
+export const CATCH_UP_MS = 250;
+
 export interface ModelSource {
   get(): Model;
-  subscribe(listener: ModelListener): () => void;
+  subscribe(listener: ModelListener, opts?: SubscribeOptions): () => void;
   /** How many times each derived value has been computed (tests). */
   counts: Readonly<Record<ModelKey, number>>;
   dispose(): void;
@@ -27,12 +39,54 @@ export function createModelSource(store: Store): ModelSource {
   });
   return {
     get: () => model,
-    subscribe(listener) {
-      listeners.add(listener);
-      return () => listeners.delete(listener);
+    subscribe(listener, opts = {}) {
+      const wrapped = opts.drawsInto ? whileOnScreen(opts.drawsInto, listener, () => model) : { listener, stop: () => {} };
+      listeners.add(wrapped.listener);
+      return () => { listeners.delete(wrapped.listener); wrapped.stop(); };
     },
     counts: derive.counts,
     dispose: () => { off(); listeners.clear(); },
+  };
+}
+
+/**
+ * A listener that runs at once while `target` is on screen (or within a small margin of it) and otherwise
+ * in idle time with the union of what changed meanwhile. Without IntersectionObserver (old browsers, jsdom)
+ * every update is drawn at once.
+ */
+function whileOnScreen(target: Element, listener: ModelListener, current: () => Model): { listener: ModelListener; stop(): void } {
+  if (typeof IntersectionObserver !== 'function') return { listener, stop: () => {} };
+  let onScreen = true; // until the observer's first report, which comes with the next frame
+  let pending: Set<Parameters<Changed['has']>[0]> | null = null;
+  let handle = 0;
+  const idle = (cb: () => void): number => (typeof requestIdleCallback === 'function'
+    ? requestIdleCallback(cb, { timeout: CATCH_UP_MS }) : window.setTimeout(cb, CATCH_UP_MS / 2));
+  const cancel = (h: number) => (typeof cancelIdleCallback === 'function' ? cancelIdleCallback(h) : clearTimeout(h));
+  const catchUp = () => {
+    if (handle) cancel(handle);
+    handle = 0;
+    if (!pending) return;
+    const changed = pending;
+    pending = null;
+    listener(current(), changed);
+  };
+  // an element that only touches the viewport's edge (the lesson just below the stage) is not on screen:
+  // the second threshold reports the first visible pixel
+  const io = new IntersectionObserver((entries) => {
+    const e = entries[entries.length - 1]!;
+    onScreen = e.isIntersecting && e.intersectionRatio > 0;
+    if (onScreen) catchUp();
+  }, { threshold: [0, 1e-6] });
+  io.observe(target);
+  return {
+    listener: (m, changed) => {
+      if (onScreen && !pending) { listener(m, changed); return; }
+      pending ??= new Set();
+      for (const k of changed) pending.add(k);
+      if (onScreen) catchUp();
+      else if (!handle) handle = idle(catchUp);
+    },
+    stop: () => { io.disconnect(); if (handle) cancel(handle); handle = 0; pending = null; },
   };
 }
 

@@ -30,6 +30,25 @@ export function setAttr(e: Element, name: string, value: string): void {
   if (e.getAttribute(name) !== value) e.setAttribute(name, value);
 }
 
+/**
+ * Move a point or a segment drawn in SVG. Per frame these write the elements' lengths directly: no number
+ * to text and back, and no attribute read to compare (each costs more than the write it would save). The
+ * attributes still reflect the values, so a serialised figure is the same. Values are rounded to 0.01 px
+ * like px(); a non-finite value draws at 0. Falls back to attributes where the SVG DOM is partial (jsdom).
+ */
+export function moveCircle(c: SVGCircleElement, x: number, y: number): void {
+  if (c.cx) { c.cx.baseVal.value = num(x); c.cy.baseVal.value = num(y); } else { c.setAttribute('cx', px(x)); c.setAttribute('cy', px(y)); }
+}
+export function moveLine(l: SVGLineElement, x1: number, y1: number, x2: number, y2: number): void {
+  if (l.x1) {
+    l.x1.baseVal.value = num(x1); l.y1.baseVal.value = num(y1);
+    l.x2.baseVal.value = num(x2); l.y2.baseVal.value = num(y2);
+  } else {
+    l.setAttribute('x1', px(x1)); l.setAttribute('y1', px(y1)); l.setAttribute('x2', px(x2)); l.setAttribute('y2', px(y2));
+  }
+}
+const num = (x: number): number => (Number.isFinite(x) ? Math.round(x * 100) / 100 : 0);
+
 /** Listen, and return the function that stops listening. */
 export function on<E extends Event = Event>(
   target: EventTarget, type: string, handler: (e: E) => void, opts?: AddEventListenerOptions,

@@ -14,7 +14,7 @@ import { revealed, type StagePart } from '../state/stage';
 import type { State } from '../state/schema';
 import type { Store } from '../state/store';
 import { angleText, degs, omegaText, pow10, fmt, tr } from '../i18n';
-import { clientToSvg, el, on, px, svgEl, setText, setAttr } from '../ui/dom';
+import { clientToSvg, el, moveCircle, moveLine, on, px, setAttr, setText, svgEl } from '../ui/dom';
 import { dragPoints } from '../ui/drag';
 import { leaderLine, markerBox, overlaps, placeLabels, type Box, type LabelRequest } from './placer';
 
@@ -98,7 +98,7 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
   gPoints.prepend(markers.corrected);
   const omegaLabel = gLabels.appendChild(svgEl('text', { class: 'label omega-label', 'data-omega-label': '' }));
   const omegaMark = gLabels.appendChild(svgEl('text', { class: 'label omega-mark', 'text-anchor': 'middle' }));
-  omegaMark.textContent = 'Ω';
+  setText(omegaMark, 'Ω');
 
   // The lens: a framed inset drawing M's neighbourhood from the exact local offsets (src/math/lens.ts).
   const clipId = `lens-clip-${Math.random().toString(36).slice(2, 8)}`;
@@ -125,7 +125,7 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
   // which way the lens's x axis runs: towards B (the lens is drawn upright, M at the top, O below)
   const lensEnds = ['← A', 'B →'].map((text) => {
     const t = gLens.appendChild(svgEl('text', { class: 'lens-end' }));
-    t.textContent = text;
+    setText(t, text);
     return t;
   });
 
@@ -175,33 +175,38 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
     );
   });
 
-  // Label boxes are measured from the rendered text once per text and font size (getBBox forces layout).
-  const measured = new Map<SVGTextElement, Measured & { key: string }>();
+  // Label boxes are measured from the rendered text once per text shape, class and font size: getBBox
+  // forces a layout, which costs more than the whole figure's update. The figure's digits are tabular
+  // (styles.css), so "Ω = 37.4°" and "Ω = 120.0°" share one measurement while A is dragged, and the
+  // lens's factors (×10 … ×10²⁴) are each measured once.
+  const shapes = new Map<string, Measured>();
+  const classOf = new WeakMap<SVGTextElement, string>();
   let fontKey = '';
   const measure = (t: SVGTextElement): Measured => {
-    const k = `${fontKey}|${t.textContent}`;
-    const m = measured.get(t);
-    if (m && m.key === k) return m;
+    let cls = classOf.get(t);
+    if (cls === undefined) { cls = t.getAttribute('class') ?? ''; classOf.set(t, cls); }
+    const k = `${fontKey}|${cls}|${(t.textContent ?? '').replace(/\d/g, '0')}`;
+    const m = shapes.get(k);
+    if (m) return m;
     const keep = [t.getAttribute('x'), t.getAttribute('y')];
     t.setAttribute('x', '0');
     t.setAttribute('y', '0');
     const b = t.getBBox();
     if (keep[0] !== null) t.setAttribute('x', keep[0]!);
     if (keep[1] !== null) t.setAttribute('y', keep[1]!);
-    const out = { key: k, w: b.width, h: b.height, dx: b.x, dy: b.y };
-    measured.set(t, out);
+    const out = { w: b.width, h: b.height, dx: b.x, dy: b.y };
+    shapes.set(k, out);
     return out;
   };
   const putText = (t: SVGTextElement, b: Box) => {
     const m = measure(t);
-    t.setAttribute('x', px(b.x - m.dx));
-    t.setAttribute('y', px(b.y - m.dy));
+    setAttr(t, 'x', px(b.x - m.dx));
+    setAttr(t, 'y', px(b.y - m.dy));
   };
 
   const show = (e: Element, v: boolean) => setAttr(e, 'visibility', v ? 'visible' : 'hidden');
   const line = (l: SVGLineElement, p: readonly number[], q: readonly number[]) => {
-    l.setAttribute('x1', px(X(p))); l.setAttribute('y1', px(Y(p)));
-    l.setAttribute('x2', px(X(q))); l.setAttribute('y2', px(Y(q)));
+    moveLine(l, X(p), Y(p), X(q), Y(q));
   };
   const arcPath = (from: number, sweep: number, radius: number): string => {
     const p0: Point2 = [radius * Math.cos(from), radius * Math.sin(from)];
@@ -210,6 +215,7 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
     // SVG's y axis points down, so a counter-clockwise sweep in maths is sweep-flag 0.
     return `M${px(X(p0))},${px(Y(p0))}A${rr},${rr} 0 ${Math.abs(sweep) > Math.PI ? 1 : 0} ${sweep > 0 ? 0 : 1} ${px(X(p1))},${px(Y(p1))}`;
   };
+  const said = ['', '']; // what each handle's value text last said
   function render(d: Model, changed: Changed | null): void {
     if (W < 2 || H < 2) return;
     const s = d.state;
@@ -218,8 +224,8 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
     const step = s.step;
     if (!changed || changed.has('lang')) {
       setText(title, tr(lang, 'circle.title'));
-      handles[0]!.setAttribute('aria-label', tr(lang, 'circle.pointA'));
-      handles[1]!.setAttribute('aria-label', tr(lang, 'circle.pointB'));
+      setAttr(handles[0]!, 'aria-label', tr(lang, 'circle.pointA'));
+      setAttr(handles[1]!, 'aria-label', tr(lang, 'circle.pointB'));
       setText(labels.corrected, tr(lang, 'legend.correctedShort'));
       }
     const ok = c.status === 'ok';
@@ -240,8 +246,7 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
     };
     for (const n of names) {
       const m = markers[n];
-      m.setAttribute('cx', px(X(pos[n])));
-      m.setAttribute('cy', px(Y(pos[n])));
+      moveCircle(m, X(pos[n]), Y(pos[n]));
       show(m, visible[n]);
       show(labels[n], visible[n]);
     }
@@ -249,8 +254,11 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
       const p = i === 0 ? c.A : c.B;
       h.style.transform = `translate(${px(X(p))}px, ${px(Y(p))}px)`;
       const deg = i === 0 ? s.a : s.b;
-      h.setAttribute('aria-valuenow', fmt('en', deg, 1));
-      h.setAttribute('aria-valuetext', tr(lang, 'circle.handleValue', { name: i === 0 ? 'A' : 'B', angle: degs(lang, deg) }));
+      const key = `${lang}|${deg}`;
+      if (said[i] === key) return; // B's value while A is dragged: nothing to rewrite
+      said[i] = key;
+      setAttr(h, 'aria-valuenow', fmt('en', deg, 1));
+      setAttr(h, 'aria-valuetext', tr(lang, 'circle.handleValue', { name: i === 0 ? 'A' : 'B', angle: degs(lang, deg) }));
     });
     line(rayA, O, c.A);
     line(rayB, O, c.B);
@@ -258,12 +266,12 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
     show(chord, revealed('chord', step));
     const alpha = s.a * RAD;
     const sweep = c.orientation * c.omega;
-    arc.setAttribute('d', ok ? arcPath(alpha, sweep, 1) : '');
-    omegaArc.setAttribute('d', ok ? arcPath(alpha, sweep, 0.2) : '');
+    setAttr(arc, 'd', ok ? arcPath(alpha, sweep, 1) : '');
+    setAttr(omegaArc, 'd', ok ? arcPath(alpha, sweep, 0.2) : '');
     const mid = alpha + sweep / 2;
     const lr = c.omega < 40 * RAD ? 0.34 : 0.27;
-    omegaMark.setAttribute('x', px(X([lr * Math.cos(mid), 0])));
-    omegaMark.setAttribute('y', px(Y([0, lr * Math.sin(mid)]) + 7));
+    setAttr(omegaMark, 'x', px(X([lr * Math.cos(mid), 0])));
+    setAttr(omegaMark, 'y', px(Y([0, lr * Math.sin(mid)]) + 7));
     setText(omegaLabel, `Ω = ${omegaText(lang, c.omega / RAD, 1)}`);
     show(omegaArc, ok);
     show(omegaMark, ok);
@@ -280,8 +288,8 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
     if (!changed || changed.has('circleArc')) {
       const tick = (p: ReadonlyArray<number>, r0: number, r1: number) =>
         `M${px(cx + r * p[0]! * r0)},${px(cy - r * p[1]! * r0)}L${px(cx + r * p[0]! * r1)},${px(cy - r * p[1]! * r1)}`;
-      slerpTicks.setAttribute('d', d.circleArc.slerpTicks.map((p) => tick(p, 1, 1.07)).join(''));
-      nlerpTicks.setAttribute('d', d.circleArc.nlerpTicks.map((p) => tick(p, 0.93, 1)).join(''));
+      setAttr(slerpTicks, 'd', d.circleArc.slerpTicks.map((p) => tick(p, 1, 1.07)).join(''));
+      setAttr(nlerpTicks, 'd', d.circleArc.nlerpTicks.map((p) => tick(p, 0.93, 1)).join(''));
     }
     show(gTicks, ok && revealed('ticks', step));
 
@@ -294,11 +302,11 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
       const n = gNodes.children[i] as SVGRectElement;
       const nx = X(p);
       const ny = Y(p);
-      n.setAttribute('x', px(nx - 4.5));
-      n.setAttribute('y', px(ny - 4.5));
-      n.setAttribute('transform', `rotate(45 ${px(nx)} ${px(ny)})`);
+      setAttr(n, 'x', px(nx - 4.5));
+      setAttr(n, 'y', px(ny - 4.5));
+      setAttr(n, 'transform', `rotate(45 ${px(nx)} ${px(ny)})`);
     });
-    pieceLine.setAttribute('points', nodes.map((p) => `${px(X(p))},${px(Y(p))}`).join(' '));
+    setAttr(pieceLine, 'points', nodes.map((p) => `${px(X(p))},${px(Y(p))}`).join(' '));
 
     // The lens, when the construction is too small to read (it is placed before the labels: they avoid it).
     const lensBox = drawLens(d, visible, pos);
@@ -351,8 +359,7 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
       const ll = p.leader ? leaderLine(X(pos[n]), Y(pos[n]), RADIUS[n], p.box) : null;
       show(leaders[n], ll !== null);
       if (ll) {
-        leaders[n].setAttribute('x1', px(ll[0])); leaders[n].setAttribute('y1', px(ll[1]));
-        leaders[n].setAttribute('x2', px(ll[2])); leaders[n].setAttribute('y2', px(ll[3]));
+        moveLine(leaders[n], ll[0], ll[1], ll[2], ll[3]);
       }
     }
     for (const n of names) if (!done.has(n)) show(leaders[n], false);
@@ -372,33 +379,38 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
     const c = d.circle;
     const hard: Box[] = [markerBox(mx, my, 30), { x: 0, y: 0, w: 200, h: 44 }];
     for (const n of names) if (visible[n]) hard.push(markerBox(X(pos[n]), Y(pos[n]), 16));
-    const soft: Array<[number, number]> = [];
-    for (let i = 0; i <= 16; i++) {
-      const u = i / 16;
-      soft.push([X(c.A) + u * (X(c.B) - X(c.A)), Y(c.A) + u * (Y(c.B) - Y(c.A))]);
-      soft.push([cx + u * (mx - cx), cy + u * (my - cy)]);
+    // the drawing the lens should not hide: 17 samples each along the chord, the ray OM and the arc
+    // (scalars in one reused array: this runs every frame while the lens is shown)
+    const SAMPLES = 17;
+    let k = 0;
+    for (let i = 0; i < SAMPLES; i++) {
+      const u = i / (SAMPLES - 1);
+      soft[k++] = X(c.A) + u * (X(c.B) - X(c.A)); soft[k++] = Y(c.A) + u * (Y(c.B) - Y(c.A));
+      soft[k++] = cx + u * (mx - cx); soft[k++] = cy + u * (my - cy);
       const a = d.state.a * RAD + c.orientation * c.omega * u;
-      soft.push([cx + r * Math.cos(a), cy - r * Math.sin(a)]);
+      soft[k++] = cx + r * Math.cos(a); soft[k++] = cy - r * Math.sin(a);
     }
-    const spots: Array<[number, number]> = [[4, 48], [W - side - 4, 4], [4, H - side - 4], [W - side - 4, H - side - 4]];
-    for (let k = 0; k < 8; k++) {
-      const a = (k * Math.PI) / 4;
-      spots.push([cx + Math.cos(a) * r * 0.5 - side / 2, cy - Math.sin(a) * r * 0.5 - side / 2]);
-    }
-    let best: [number, number] = spots[0]!;
+    let bestX = 0;
+    let bestY = 0;
     let bestCost = Infinity;
-    for (const [x0, y0] of spots) {
+    const consider = (x0: number, y0: number) => {
       const x = Math.min(Math.max(x0, 4), W - side - 4);
       const y = Math.min(Math.max(y0, 4), H - side - 4);
-      const b = { x, y, w: side, h: side };
       let cost = 0;
-      for (const h of hard) if (overlaps(b, h, 4)) cost += 1000;
-      for (const [sx, sy] of soft) if (sx > x && sx < x + side && sy > y && sy < y + side) cost += 1;
+      for (const h of hard) if (x < h.x + h.w + 4 && h.x < x + side + 4 && y < h.y + h.h + 4 && h.y < y + side + 4) cost += 1000;
+      for (let i = 0; i < k; i += 2) if (soft[i]! > x && soft[i]! < x + side && soft[i + 1]! > y && soft[i + 1]! < y + side) cost += 1;
       cost += Math.hypot(x + side / 2 - mx, y + side / 2 - my) / (4 * side);
-      if (cost < bestCost) { bestCost = cost; best = [x, y]; }
+      if (cost < bestCost) { bestCost = cost; bestX = x; bestY = y; }
+    };
+    // the figure's corners, then eight spots halfway out from O
+    consider(4, 48); consider(W - side - 4, 4); consider(4, H - side - 4); consider(W - side - 4, H - side - 4);
+    for (let q = 0; q < 8; q++) {
+      const a = (q * Math.PI) / 4;
+      consider(cx + Math.cos(a) * r * 0.5 - side / 2, cy - Math.sin(a) * r * 0.5 - side / 2);
     }
-    return { lx: best[0], ly: best[1] };
+    return { lx: bestX, ly: bestY };
   }
+  const soft = new Float64Array(17 * 6);
 
   /** Factor text: ×10, ×100, ×1000, then powers of ten. */
   const factor = (z: number) => (z <= 1000 ? `×${z}` : `×${pow10(Math.log10(z))}`);
@@ -457,15 +469,15 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
     const { lx, ly } = lensSpot(d, side, visible, pos, mx, my);
     const frame: Box = { x: lx, y: ly, w: side, h: side };
     for (const e of [lensFrame, lensClipRect]) {
-      e.setAttribute('x', px(lx)); e.setAttribute('y', px(ly));
-      e.setAttribute('width', px(side)); e.setAttribute('height', px(side));
+      setAttr(e, 'x', px(lx)); setAttr(e, 'y', px(ly));
+      setAttr(e, 'width', px(side)); setAttr(e, 'height', px(side));
     }
     setAttr(lensFrame, 'data-zoom', String(Math.min(zx, zy)));
     lensFrame.dataset.zoomAlong = String(zx);
     lensFrame.dataset.zoomAcross = String(zy);
-    lensSource.setAttribute('cx', px(mx)); lensSource.setAttribute('cy', px(my));
+    moveCircle(lensSource, mx, my);
     const ll = leaderLine(mx, my, 14, frame);
-    if (ll) { lensLink.setAttribute('x1', px(ll[0])); lensLink.setAttribute('y1', px(ll[1])); lensLink.setAttribute('x2', px(ll[2])); lensLink.setAttribute('y2', px(ll[3])); }
+    if (ll) moveLine(lensLink, ll[0], ll[1], ll[2], ll[3]);
     // the local frame on the lens: centre the near points, x to the right towards B, y up (outward)
     let x0 = 0; let x1 = 0; let y0 = 0; let y1 = 0;
     for (const [, p] of near) { x0 = Math.min(x0, p[0]!); x1 = Math.max(x1, p[0]!); y0 = Math.min(y0, p[1]!); y1 = Math.max(y1, p[1]!); }
@@ -483,19 +495,16 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
       const sh = Math.sin(th / 2);
       dArc += `${i ? 'L' : 'M'}${px(LX(Math.sin(th)))},${px(LY(-2 * sh * sh))}`;
     }
-    lensArc.setAttribute('d', dArc);
+    setAttr(lensArc, 'd', dArc);
     const xa = (x0 + x1) / 2 - span;
     const xb = (x0 + x1) / 2 + span;
     show(lensChord, visible.E);
-    lensChord.setAttribute('x1', px(LX(xa))); lensChord.setAttribute('y1', px(LY(loc.chordY0 + xa * loc.chordSlope)));
-    lensChord.setAttribute('x2', px(LX(xb))); lensChord.setAttribute('y2', px(LY(loc.chordY0 + xb * loc.chordSlope)));
+    moveLine(lensChord, LX(xa), LY(loc.chordY0 + xa * loc.chordSlope), LX(xb), LY(loc.chordY0 + xb * loc.chordSlope));
     // rays from O (at (0, −1), far below): OM is x = 0; OF is x = (1 + y)·tan φ_F
     const ya = 2 * side / ky;
     const tanF = Math.tan(loc.phiF);
-    lensRayM.setAttribute('x1', px(LX(0))); lensRayM.setAttribute('y1', px(LY(-ya)));
-    lensRayM.setAttribute('x2', px(LX(0))); lensRayM.setAttribute('y2', px(LY(ya)));
-    lensRayF.setAttribute('x1', px(LX((1 - ya) * tanF))); lensRayF.setAttribute('y1', px(LY(-ya)));
-    lensRayF.setAttribute('x2', px(LX((1 + ya) * tanF))); lensRayF.setAttribute('y2', px(LY(ya)));
+    moveLine(lensRayM, LX(0), LY(-ya), LX(0), LY(ya));
+    moveLine(lensRayF, LX((1 - ya) * tanF), LY(-ya), LX((1 + ya) * tanF), LY(ya));
     const lensPos: Record<LensName, readonly number[]> = { M: [0, 0], F: loc.F, E: loc.E, K: loc.K, P: loc.P ?? [0, 0] };
     const lensVis: Record<LensName, boolean> = { M: visible.M, F: visible.F, E: visible.E, K: visible.K, P: visible.P && loc.P !== null };
     const lm: Box[] = [];
@@ -503,7 +512,7 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
       const e = lensPts[n];
       const sx = LX(lensPos[n][0]!);
       const sy = LY(lensPos[n][1]!);
-      e.setAttribute('cx', px(sx)); e.setAttribute('cy', px(sy));
+      moveCircle(e, sx, sy);
       const inLens = sx > lx && sx < lx + side && sy > ly && sy < ly + side;
       show(e, lensVis[n]);
       show(lensLabels[n], lensVis[n] && inLens);
@@ -511,7 +520,7 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
     }
     // factor and orientation texts along the lens's top and bottom edges
     setText(lensZoom, zx === zy ? factor(zx) : `↔ ${factor(zx)}  ↕ ${factor(zy)}`);
-    lensZoom.setAttribute('aria-label', zx === zy ? factor(zx) : tr(s.lang, 'lens.zoom2', { along: factor(zx), across: factor(zy) }));
+    setAttr(lensZoom, 'aria-label', zx === zy ? factor(zx) : tr(s.lang, 'lens.zoom2', { along: factor(zx), across: factor(zy) }));
     const zm = measure(lensZoom);
     putText(lensZoom, { x: lx + 8, y: ly + 6, w: zm.w, h: zm.h });
     const ends = lensEnds.map((t) => measure(t));
@@ -541,15 +550,15 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
     if (w === W && h === H) return;
     W = w;
     H = h;
-    svg.setAttribute('viewBox', `0 0 ${W} ${H}`);
+    setAttr(svg, 'viewBox', `0 0 ${W} ${H}`);
     r = Math.max(1, Math.min(W, H) / (2 * EXTENT));
     cx = W / 2;
     cy = H / 2;
-    axisX.setAttribute('x1', px(cx - r * EXTENT)); axisX.setAttribute('x2', px(cx + r * EXTENT));
-    axisX.setAttribute('y1', px(cy)); axisX.setAttribute('y2', px(cy));
-    axisY.setAttribute('x1', px(cx)); axisY.setAttribute('x2', px(cx));
-    axisY.setAttribute('y1', px(cy - r * EXTENT)); axisY.setAttribute('y2', px(cy + r * EXTENT));
-    unitCircle.setAttribute('cx', px(cx)); unitCircle.setAttribute('cy', px(cy)); unitCircle.setAttribute('r', px(r));
+    setAttr(axisX, 'x1', px(cx - r * EXTENT)); setAttr(axisX, 'x2', px(cx + r * EXTENT));
+    setAttr(axisX, 'y1', px(cy)); setAttr(axisX, 'y2', px(cy));
+    setAttr(axisY, 'x1', px(cx)); setAttr(axisY, 'x2', px(cx));
+    setAttr(axisY, 'y1', px(cy - r * EXTENT)); setAttr(axisY, 'y2', px(cy + r * EXTENT));
+    setAttr(unitCircle, 'cx', px(cx)); setAttr(unitCircle, 'cy', px(cy)); setAttr(unitCircle, 'r', px(r));
     // Labels grow with the figure (a tenth of the radius, 17–34 px), and a little more on a projector.
     const fs = Math.round(Math.min(34, Math.max(17, r * 0.1)) * (store.get().presenting ? 1.15 : 1));
     svg.style.setProperty('--label-fs', `${fs}px`);

@@ -145,7 +145,7 @@ export function mountClassroom(toolbar: HTMLElement, presetHost: HTMLElement, st
 
   const render = (s: Readonly<State>) => {
     const L = s.lang;
-    presets.setAttribute('aria-label', tr(L, 'presets.label'));
+    setAttr(presets, 'aria-label', tr(L, 'presets.label'));
     // in the rotation view the presets, [ ] and this field set the turn between the orientations
     setText(omegaField.row.querySelector('label')!, tr(L, s.view === 'rotation' ? 'field.turn' : 'field.omega'));
     setText(resetBtn, tr(L, 'reset.button'));
@@ -158,8 +158,8 @@ export function mountClassroom(toolbar: HTMLElement, presetHost: HTMLElement, st
     });
     setText(copy, tr(L, 'share.copy'));
     setText(present, tr(L, s.presenting ? 'present.exit' : 'present.enter'));
-    present.setAttribute('aria-pressed', String(s.presenting));
-    help.setAttribute('aria-label', tr(L, 'keys.title'));
+    setAttr(present, 'aria-pressed', String(s.presenting));
+    setAttr(help, 'aria-label', tr(L, 'keys.title'));
     help.title = tr(L, 'keys.title');
     setText(dTitle, tr(L, 'keys.title'));
     if (dList.dataset.lang !== L) {

@@ -4,7 +4,7 @@ import { advance, advanceStep, setT, stepT, toggleLoop, togglePlay } from '../st
 import { fieldNumber, mountNumberField } from './fields';
 import type { Store } from '../state/store';
 import { fmt, tr } from '../i18n';
-import { el, on, setText } from '../ui/dom';
+import { el, on, setAttr, setText } from '../ui/dom';
 
 /** Icons as inline SVG, so they draw the same with any font. */
 const ICON = {
@@ -68,25 +68,25 @@ export function mountControls(host: HTMLElement, store: Store): () => void {
 
   const render = (s: Readonly<State>) => {
     const L = s.lang;
-    bar.setAttribute('aria-label', tr(L, 'controls.group'));
-    back.setAttribute('aria-label', tr(L, 'controls.back'));
+    setAttr(bar, 'aria-label', tr(L, 'controls.group'));
+    setAttr(back, 'aria-label', tr(L, 'controls.back'));
     back.title = tr(L, 'controls.back');
-    fwd.setAttribute('aria-label', tr(L, 'controls.forward'));
+    setAttr(fwd, 'aria-label', tr(L, 'controls.forward'));
     fwd.title = tr(L, 'controls.forward');
     setIcon(play, s.playing ? ICON.pause : ICON.play);
-    play.setAttribute('aria-label', tr(L, s.playing ? 'controls.pause' : 'controls.play'));
+    setAttr(play, 'aria-label', tr(L, s.playing ? 'controls.pause' : 'controls.play'));
     play.title = tr(L, s.playing ? 'controls.pause' : 'controls.play');
-    play.setAttribute('aria-pressed', String(s.playing));
-    loop.setAttribute('aria-pressed', String(s.loop));
-    loop.setAttribute('aria-label', tr(L, 'loop.title'));
+    setAttr(play, 'aria-pressed', String(s.playing));
+    setAttr(loop, 'aria-pressed', String(s.loop));
+    setAttr(loop, 'aria-label', tr(L, 'loop.title'));
     loop.title = tr(L, 'loop.title');
-    values.setAttribute('aria-label', tr(L, 'field.values'));
+    setAttr(values, 'aria-label', tr(L, 'field.values'));
     fa.row.hidden = s.view !== 'circle';
     fb.row.hidden = s.view !== 'circle';
     setText(sliderLabel, 't');
-    slider.setAttribute('aria-label', tr(L, 'controls.t'));
+    setAttr(slider, 'aria-label', tr(L, 'controls.t'));
     if (Number(slider.value) !== s.t) slider.value = String(s.t);
-    slider.setAttribute('aria-valuetext', `t = ${fmt(L, s.t, 3)}`);
+    setAttr(slider, 'aria-valuetext', `t = ${fmt(L, s.t, 3)}`);
     setText(tOut, fmt(L, s.t, 3));
     setText(speedLabel, tr(L, 'controls.speed'));
     speed.title = tr(L, 'controls.speed');

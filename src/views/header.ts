@@ -2,7 +2,7 @@
 import { LANGS, type Lang, type State, type View } from '../state/schema';
 import type { Store } from '../state/store';
 import { LANGUAGES, tr, type MessageKey } from '../i18n';
-import { el, on, setText } from '../ui/dom';
+import { el, on, setAttr, setText } from '../ui/dom';
 
 export function mountHeader(host: HTMLElement, store: Store): () => void {
   const h1 = el('h1', { class: 'title' });
@@ -81,7 +81,7 @@ export function mountLegend(host: HTMLElement, store: Store): () => void {
   };
   const render = (s: Readonly<State>) => {
     if (s.view !== shown) build(s.view);
-    box.setAttribute('aria-label', tr(s.lang, 'legend.title'));
+    setAttr(box, 'aria-label', tr(s.lang, 'legend.title'));
     for (const { text, key, li, title } of texts) {
       setText(text, tr(s.lang, key));
       // the short entry names the colour; its title (and the lesson) says what the method does

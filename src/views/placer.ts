@@ -46,11 +46,6 @@ const DIRS = 16;
 export const overlaps = (a: Box, b: Box, pad = 0): boolean =>
   a.x < b.x + b.w + pad && b.x < a.x + a.w + pad && a.y < b.y + b.h + pad && b.y < a.y + a.h + pad;
 
-const inside = (a: Box, b: Box): boolean => a.x >= b.x && a.y >= b.y && a.x + a.w <= b.x + b.w && a.y + a.h <= b.y + b.h;
-
-const overlapArea = (a: Box, b: Box): number =>
-  Math.max(0, Math.min(a.x + a.w, b.x + b.w) - Math.max(a.x, b.x)) * Math.max(0, Math.min(a.y + a.h, b.y + b.h) - Math.max(a.y, b.y));
-
 /** The square box around a round marker. */
 export const markerBox = (x: number, y: number, r: number): Box => ({ x: x - r, y: y - r, w: 2 * r, h: 2 * r });
 
@@ -69,12 +64,18 @@ export function placeLabels(
   const leaderAt = opts.leaderAt ?? 14;
   const taken: Box[] = [...markers, ...obstacles];
   const out: Placement[] = [];
+  // Per frame this runs for a dozen labels over up to 16 × 14 candidates: candidates are scalars, and
+  // only the chosen box is allocated (a box per candidate made the placer the figure's largest allocator).
   for (const l of labels) {
     const n = Math.hypot(l.dx, l.dy);
     const a0 = n > 0 ? Math.atan2(l.dy, l.dx) : -Math.PI / 2;
-    let best: Box | null = null;
+    let found = false;
+    let bx = 0;
+    let by = 0;
     let bestCost = Infinity;
     let bestDist = 0;
+    const w = l.w;
+    const h = l.h;
     search: for (let k = 0; k < rings; k++) {
       const d = l.r + gap + k * step;
       for (let j = 0; j < DIRS; j++) {
@@ -84,22 +85,29 @@ export function placeLabels(
         const ux = Math.cos(a);
         const uy = Math.sin(a);
         // the box's nearest edge (its support along u) sits at distance d from the point
-        const reach = d + (Math.abs(ux) * l.w + Math.abs(uy) * l.h) / 2;
-        const box = { x: l.x + ux * reach - l.w / 2, y: l.y + uy * reach - l.h / 2, w: l.w, h: l.h };
-        if (!inside(box, bounds)) continue;
+        const reach = d + (Math.abs(ux) * w + Math.abs(uy) * h) / 2;
+        const x = l.x + ux * reach - w / 2;
+        const y = l.y + uy * reach - h / 2;
+        if (x < bounds.x || y < bounds.y || x + w > bounds.x + bounds.w || y + h > bounds.y + bounds.h) continue;
         let cost = 0;
-        for (const o of taken) if (overlaps(box, o, pad)) cost += overlapArea(box, o) + 1;
-        if (cost === 0) { best = box; bestDist = d - l.r; break search; }
+        for (const o of taken) {
+          if (x < o.x + o.w + pad && o.x < x + w + pad && y < o.y + o.h + pad && o.y < y + h + pad) {
+            cost += Math.max(0, Math.min(x + w, o.x + o.w) - Math.max(x, o.x)) * Math.max(0, Math.min(y + h, o.y + o.h) - Math.max(y, o.y)) + 1;
+          }
+        }
         // remember the least-bad spot in case every candidate collides (the nearest wins ties)
-        if (cost < bestCost) { bestCost = cost; best = box; bestDist = d - l.r; }
+        if (cost < bestCost) { bestCost = cost; bx = x; by = y; bestDist = d - l.r; found = true; }
+        if (cost === 0) break search;
       }
     }
-    if (!best) {
+    let best: Box;
+    if (found) best = { x: bx, y: by, w, h };
+    else {
       // nothing fits inside the bounds at all: clamp the preferred spot into them
-      const bx = Math.min(Math.max(l.x - l.w / 2, bounds.x), bounds.x + bounds.w - l.w);
-      const by = Math.min(Math.max(l.y - l.r - gap - l.h, bounds.y), bounds.y + bounds.h - l.h);
-      best = { x: bx, y: by, w: l.w, h: l.h };
-      bestDist = Math.hypot(bx + l.w / 2 - l.x, by + l.h / 2 - l.y);
+      const cx = Math.min(Math.max(l.x - w / 2, bounds.x), bounds.x + bounds.w - w);
+      const cy = Math.min(Math.max(l.y - l.r - gap - h, bounds.y), bounds.y + bounds.h - h);
+      best = { x: cx, y: cy, w, h };
+      bestDist = Math.hypot(cx + w / 2 - l.x, cy + h / 2 - l.y);
     }
     taken.push(best);
     out.push({ id: l.id, box: best, leader: bestDist > leaderAt });

@@ -10,7 +10,7 @@ import type { Measure } from '../state/schema';
 import type { Store } from '../state/store';
 import { degs, fmt, omegaText, pct, pow10, tr, withPercent } from '../i18n';
 import type { Lang } from '../state/schema';
-import { el, svgEl, setText } from '../ui/dom';
+import { el, setAttr, setText, svgEl } from '../ui/dom';
 
 function panel(host: HTMLElement, id: string, kind: 'delta' | 'error', model: ModelSource, csv: () => Table) {
   const box = el('figure', { class: 'plot', id });
@@ -38,9 +38,11 @@ export function mountDeltaPlot(host: HTMLElement, model: ModelSource): () => voi
     const c = d.active;
     const ok = c.status === 'ok';
     const L = s.lang;
-    setText(caption, tr(L, 'delta.caption'));
-    labelExports(L);
-    svg.setAttribute('aria-label', tr(L, 'delta.aria', { omega: omegaText(L, d.omegaDeg, 1), eps: pct(L, c.epsilon), tstar: fmt(L, c.tStar, 3) }));
+    if (changedAny(changed, ['lang'])) {
+      setText(caption, tr(L, 'delta.caption'));
+      labelExports(L);
+    }
+    setAttr(svg, 'aria-label', tr(L, 'delta.aria', { omega: omegaText(L, d.omegaDeg, 1), eps: pct(L, c.epsilon), tstar: fmt(L, c.tStar, 3) }));
     plot.update({
       family: d.deltaPlot.family,
       current: d.deltaPlot.current,
@@ -59,7 +61,7 @@ export function mountDeltaPlot(host: HTMLElement, model: ModelSource): () => voi
     });
   };
   render(model.get(), null);
-  const off = model.subscribe(render);
+  const off = model.subscribe(render, { drawsInto: box });
   return () => { off(); box.remove(); };
 }
 
@@ -85,17 +87,19 @@ export function mountErrorPlot(host: HTMLElement, store: Store, model: ModelSour
     const s = d.state;
     const L = s.lang;
     const m = s.measure;
-    setText(caption, tr(L, 'error.caption'));
-    labelExports(L);
-    setText(measureLabel, tr(L, 'error.measure'));
-    setText(logText, tr(L, 'error.log'));
-    (['paper', 'time', 'angle'] as const).forEach((k, i) => { measureSel.options[i]!.textContent = tr(L, `measure.${k}`); });
-    measureSel.value = m;
-    logBox.checked = s.logScale;
+    if (changedAny(changed, ['lang'])) {
+      setText(caption, tr(L, 'error.caption'));
+      labelExports(L);
+      setText(measureLabel, tr(L, 'error.measure'));
+      setText(logText, tr(L, 'error.log'));
+      (['paper', 'time', 'angle'] as const).forEach((k, i) => { setText(measureSel.options[i]!, tr(L, `measure.${k}`)); });
+    }
+    if (measureSel.value !== m) measureSel.value = m;
+    if (logBox.checked !== s.logScale) logBox.checked = s.logScale;
     const ok = d.active.status === 'ok';
     const e = d.errorPlot;
     const omaxDeg = e.omegaMax;
-    svg.setAttribute('aria-label', tr(L, 'error.aria', { omega: omegaText(L, d.omegaDeg, 1), eps: pct(L, d.active.epsilon) }));
+    setAttr(svg, 'aria-label', tr(L, 'error.aria', { omega: omegaText(L, d.omegaDeg, 1), eps: pct(L, d.active.epsilon) }));
     plot.update({
       curve: e.curve,
       stairs: e.stairs,
@@ -114,6 +118,6 @@ export function mountErrorPlot(host: HTMLElement, store: Store, model: ModelSour
     });
   };
   render(model.get(), null);
-  const off = model.subscribe(render);
+  const off = model.subscribe(render, { drawsInto: box });
   return () => { off(); box.remove(); };
 }

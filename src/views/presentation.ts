@@ -26,7 +26,7 @@ export function mountPresentation(plotHost: HTMLElement, toolbar: HTMLElement, s
   ];
   const render = (s: Readonly<State>) => {
     const L = s.lang;
-    chooser.setAttribute('aria-label', tr(L, 'present.plot'));
+    setAttr(chooser, 'aria-label', tr(L, 'present.plot'));
     buttons.forEach((b, i) => {
       setText(b, tr(L, PLOTS[i] === 'delta' ? 'present.plotDelta' : 'present.plotError'));
       setAttr(b, 'aria-pressed', String(s.plot === PLOTS[i]));

@@ -37,14 +37,19 @@ export function mountReadouts(host: HTMLElement, model: ModelSource): () => void
   box.append(title, dl); // the live sentence is src/a11y's (it says behind or ahead by the sign of δ)
   host.append(box);
 
+  const residualRows = [...dl.querySelectorAll<HTMLElement>('[data-row="residual"]')];
+  let named = '';
   const render = (d: Model) => {
     const s = d.state;
     const L = s.lang;
     const c = d.active;
     const ok = c.status === 'ok';
-    setText(title, tr(L, 'readout.title'));
-    for (const [id, key] of rows) names.get(id)!.textContent = tr(L, id === 'omega' && s.view === 'rotation' ? 'readout.omegaS3' : key);
-    const set = (id: string, v: string) => { values.get(id)!.textContent = v; };
+    if (named !== `${L}|${s.view}`) {
+      named = `${L}|${s.view}`;
+      setText(title, tr(L, 'readout.title'));
+      for (const [id, key] of rows) setText(names.get(id)!, tr(L, id === 'omega' && s.view === 'rotation' ? 'readout.omegaS3' : key));
+    }
+    const set = (id: string, v: string) => { setText(values.get(id)!, v); };
     set('omega', omegaText(L, d.omegaDeg, 2));
     set('t', fmt(L, c.t, 3));
     // δ is a fraction of the parameter range, like ε: both in percent (issue 12)
@@ -55,10 +60,10 @@ export function mountReadouts(host: HTMLElement, model: ModelSource): () => void
     set('gapmax', ok ? degs(L, (c.omega * c.epsilon) / RAD, 3) : '—');
     // The corrected nlerp lands on M: its distance to M is rounding only (shown for the circle figure).
     const showResidual = s.corrected && s.view === 'circle';
-    for (const e of dl.querySelectorAll<HTMLElement>('[data-row="residual"]')) e.hidden = !showResidual;
+    for (const e of residualRows) if (e.hidden === showResidual) e.hidden = !showResidual;
     set('residual', ok ? sci(L, d.circle.correctedResidual, 2) : '—');
   };
   render(model.get());
-  const off = model.subscribe(render);
+  const off = model.subscribe(render, { drawsInto: box });
   return () => { off(); box.remove(); };
 }

@@ -15,7 +15,7 @@ import type { ModelSource } from '../state/model';
 import type { State } from '../state/schema';
 import type { Store } from '../state/store';
 import { degs, fmt, pct, tr, type MessageKey } from '../i18n';
-import { el, on, setText } from '../ui/dom';
+import { el, on, setAttr, setText } from '../ui/dom';
 import { checkTyped, fieldNumber } from './fields';
 import { createGlView, type GlView } from './gl';
 import { HEX } from './palette';
@@ -118,7 +118,7 @@ export function mountRotation(host: HTMLElement, store: Store, model: ModelSourc
     });
     const error = el('p', { class: 'field-error', id: `${key}-error`, 'aria-live': 'assertive', 'data-field-error': key });
     fs.append(error);
-    inputs.forEach((i) => i.setAttribute('aria-describedby', `${key}-error`));
+    inputs.forEach((i) => setAttr(i, 'aria-describedby', `${key}-error`));
     return { key, fs, lg, inputs, error };
   };
   const pickers = [pick('qa'), pick('qb')];
@@ -197,7 +197,7 @@ export function mountRotation(host: HTMLElement, store: Store, model: ModelSourc
     store.set({ [p.key]: vals } as Partial<State>);
   };
   const markPicker = (p: (typeof pickers)[number], bad: HTMLInputElement[], message: string) => {
-    p.inputs.forEach((i) => { if (bad.includes(i)) i.setAttribute('aria-invalid', 'true'); else i.removeAttribute('aria-invalid'); });
+    p.inputs.forEach((i) => { if (bad.includes(i)) setAttr(i, 'aria-invalid', 'true'); else i.removeAttribute('aria-invalid'); });
     setText(p.error, message);
   };
   const clearPicker = (p: (typeof pickers)[number]) => {
@@ -223,7 +223,7 @@ export function mountRotation(host: HTMLElement, store: Store, model: ModelSourc
     const L = s.lang;
     const m = d.rotation;
     setText(presetLabel, tr(L, 'rot.presets'));
-    ROTATION_PRESETS.forEach((p, i) => { preset.options[i + 1]!.textContent = tr(L, p.key); });
+    ROTATION_PRESETS.forEach((p, i) => { setText(preset.options[i + 1]!, tr(L, p.key)); });
     const match = ROTATION_PRESETS.findIndex((p) => p.qa.every((v, k) => Math.abs(v - s.qa[k]!) < 1e-9) && p.qb.every((v, k) => Math.abs(v - s.qb[k]!) < 1e-9));
     preset.value = match >= 0 ? String(match) : '';
     setText(longText, tr(L, 'rot.long'));

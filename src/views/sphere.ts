@@ -13,7 +13,7 @@ import type { ModelSource } from '../state/model';
 import type { State, Vec3 } from '../state/schema';
 import type { Store } from '../state/store';
 import { fmt, tr } from '../i18n';
-import { el, setText, svgEl } from '../ui/dom';
+import { el, setAttr, setText, svgEl } from '../ui/dom';
 import { leaderLine, markerBox, placeLabels, type Box, type LabelRequest } from './placer';
 import { dragPoints } from '../ui/drag';
 import { createGlView, makeLabel, type GlView } from './gl';
@@ -217,7 +217,7 @@ export function mountSphere(host: HTMLElement, store: Store, model: ModelSource)
       const boxes: Box[] = [];
       for (const [k, mk] of Object.entries(marks) as Array<[keyof typeof marks, Mesh]>) {
         const l = labels[k];
-        if (!mk.visible) { l.hidden = true; leaders[k].setAttribute('visibility', 'hidden'); continue; }
+        if (!mk.visible) { l.hidden = true; setAttr(leaders[k], 'visibility', 'hidden'); continue; }
         l.hidden = false;
         tmp.copy(mk.position).project(camera);
         const x = ((tmp.x + 1) / 2) * w;
@@ -239,10 +239,10 @@ export function mountSphere(host: HTMLElement, store: Store, model: ModelSource)
         labels[k].style.transform = `translate(${p.box.x.toFixed(1)}px, ${p.box.y.toFixed(1)}px)`;
         const rq = reqs.find((q) => q.id === k)!;
         const ll = p.leader ? leaderLine(rq.x, rq.y, rq.r, p.box) : null;
-        leaders[k].setAttribute('visibility', ll ? 'visible' : 'hidden');
+        setAttr(leaders[k], 'visibility', ll ? 'visible' : 'hidden');
         if (ll) {
-          leaders[k].setAttribute('x1', ll[0].toFixed(1)); leaders[k].setAttribute('y1', ll[1].toFixed(1));
-          leaders[k].setAttribute('x2', ll[2].toFixed(1)); leaders[k].setAttribute('y2', ll[3].toFixed(1));
+          setAttr(leaders[k], 'x1', ll[0].toFixed(1)); setAttr(leaders[k], 'y1', ll[1].toFixed(1));
+          setAttr(leaders[k], 'x2', ll[2].toFixed(1)); setAttr(leaders[k], 'y2', ll[3].toFixed(1));
         }
       }
       const [ax, ay] = screenOf(s.sa);
@@ -299,7 +299,7 @@ export function mountSphere(host: HTMLElement, store: Store, model: ModelSource)
   }
   const hint = el('p', { class: 'hint sphere-hint' });
   wrap.append(hint);
-  const hintText = () => { const L = model.get().state.lang; hint.textContent = tr(L, 'sphere.hint'); list.setAttribute('aria-label', tr(L, 'sphere.coords')); };
+  const hintText = () => { const L = model.get().state.lang; setText(hint, tr(L, 'sphere.hint')); setAttr(list, 'aria-label', tr(L, 'sphere.coords')); };
   hintText();
   offs.push(model.subscribe((_, ch) => { if (ch.has('lang')) hintText(); }));
 

@@ -30,10 +30,10 @@ export function mountSteps(host: HTMLElement, store: Store): () => void {
   const render = (s: Readonly<State>) => {
     const L = s.lang;
     bar.hidden = s.view !== 'circle';
-    bar.setAttribute('aria-label', tr(L, 'step.group'));
-    prev.setAttribute('aria-label', tr(L, 'step.prev'));
+    setAttr(bar, 'aria-label', tr(L, 'step.group'));
+    setAttr(prev, 'aria-label', tr(L, 'step.prev'));
     prev.title = tr(L, 'step.prev');
-    next.setAttribute('aria-label', tr(L, 'step.next'));
+    setAttr(next, 'aria-label', tr(L, 'step.next'));
     next.title = tr(L, 'step.next');
     setAttr(prev, 'aria-disabled', String(s.step <= 1));
     setAttr(next, 'aria-disabled', String(s.step >= CONSTRUCTION_STEPS));

@@ -5,7 +5,7 @@ import { TOL_MAX, TOL_MIN, type Method, type State } from '../state/schema';
 import { paperExample } from '../state/intents';
 import type { Store } from '../state/store';
 import { angleText, degs, fmt, LANGUAGES, pct, sci, tr, withPercent, type MessageKey } from '../i18n';
-import { el, on, setText } from '../ui/dom';
+import { el, on, setAttr, setText } from '../ui/dom';
 import { checkTyped, fieldNumber } from './fields';
 import type { Notices } from './notices';
 
@@ -76,7 +76,7 @@ export function mountSubdivision(host: HTMLElement, store: Store, model: ModelSo
       notices.resolve('tolerance');
     } else {
       setText(error, tr(L, res.problem.key, res.problem.vars));
-      tol.setAttribute('aria-invalid', 'true');
+      setAttr(tol, 'aria-invalid', 'true');
     }
   };
   const offs = [
@@ -94,45 +94,46 @@ export function mountSubdivision(host: HTMLElement, store: Store, model: ModelSo
     if (!changedAny(changed, ['plan', 'tol', 'method', 'lang'])) return; // the table does not depend on t
     const s = d.state;
     const L = s.lang;
-    setText(title, tr(L, 'sub.title'));
-    setText(tolLabel, tr(L, 'sub.tol'));
-    setText(help, tr(L, 'sub.tolHelp', { min: sci(L, TOL_MIN, 1), max: fmt(L, TOL_MAX, 0) }));
-    if (!editing) {
+    const p = d.plan.plan;
+    // while B is dragged only the plan changes: the words are rewritten with the language alone
+    if (changedAny(changed, ['lang'])) {
+      setText(title, tr(L, 'sub.title'));
+      setText(tolLabel, tr(L, 'sub.tol'));
+      setText(help, tr(L, 'sub.tolHelp', { min: sci(L, TOL_MIN, 1), max: fmt(L, TOL_MAX, 0) }));
+      setText(legend, tr(L, 'sub.method'));
+      for (const r of radios) setText(r.text, tr(L, r.m === 'bisect' ? 'sub.bisect' : 'sub.uniform'));
+      setText(caption, tr(L, 'sub.tableCaption'));
+      setText(hs[0]!, '');
+      setText(hs[1]!, tr(L, 'sub.before'));
+      setText(hs[2]!, tr(L, 'sub.after'));
+      for (const c of cells) setText(c.th, tr(L, c.k));
+      setText(example, tr(L, 'sub.example'));
+      const f = d.figures;
+      setText(exampleNote, tr(L, 'sub.exampleNote', {
+        e120: pct(L, f.e120), e60: pct(L, f.e60), ratio: fmt(L, f.ratio, 2), paper: fmt(L, 4.5, 1),
+      }));
+    }
+    if (!editing && changedAny(changed, ['tol', 'lang'])) {
       tol.value = shown = formatTolerance(L, s.tol);
       setText(error, '');
       tol.removeAttribute('aria-invalid');
       notices.resolve('tolerance'); // the field shows a valid value again
     }
-    setText(legend, tr(L, 'sub.method'));
-    for (const r of radios) {
-      r.input.checked = s.method === r.m;
-      setText(r.text, tr(L, r.m === 'bisect' ? 'sub.bisect' : 'sub.uniform'));
-    }
-    setText(caption, tr(L, 'sub.tableCaption'));
-    setText(hs[0]!, '');
-    setText(hs[1]!, tr(L, 'sub.before'));
-    setText(hs[2]!, tr(L, 'sub.after'));
-    const p = d.plan.plan;
+    if (changedAny(changed, ['method'])) for (const r of radios) r.input.checked = s.method === r.m;
     for (const c of cells) {
-      setText(c.th, tr(L, c.k));
-      if (!p) { c.before.textContent = '—'; c.after.textContent = '—'; continue; }
+      if (!p) { setText(c.before, '—'); setText(c.after, '—'); continue; }
       const b = p.before;
       switch (c.k) {
-        case 'sub.pieces': c.before.textContent = '1'; c.after.textContent = String(p.pieces); break;
-        case 'sub.pieceAngle': c.before.textContent = degs(L, p.omega / RAD, 2); c.after.textContent = degs(L, p.pieceAngle / RAD, 2); break;
-        case 'measure.paper': c.before.textContent = pct(L, b.maxError); c.after.textContent = pct(L, p.maxError); break;
-        case 'measure.time': c.before.textContent = pct(L, b.globalTimeError); c.after.textContent = pct(L, p.globalTimeError); break;
+        case 'sub.pieces': setText(c.before, '1'); setText(c.after, String(p.pieces)); break;
+        case 'sub.pieceAngle': setText(c.before, degs(L, p.omega / RAD, 2)); setText(c.after, degs(L, p.pieceAngle / RAD, 2)); break;
+        case 'measure.paper': setText(c.before, pct(L, b.maxError)); setText(c.after, pct(L, p.maxError)); break;
+        case 'measure.time': setText(c.before, pct(L, b.globalTimeError)); setText(c.after, pct(L, p.globalTimeError)); break;
         default: setText(c.before, angleText(L, b.angularError / RAD)); setText(c.after, angleText(L, p.angularError / RAD));
       }
     }
     setText(planError, d.plan.error ? tr(L, d.plan.error === 'antipodal' ? 'notice.antipodal' : 'sub.tooMany') : '');
-    setText(example, tr(L, 'sub.example'));
-    const f = d.figures;
-    exampleNote.textContent = tr(L, 'sub.exampleNote', {
-      e120: pct(L, f.e120), e60: pct(L, f.e60), ratio: fmt(L, f.ratio, 2), paper: fmt(L, 4.5, 1),
-    });
   }
   render(model.get());
-  offs.push(model.subscribe(render));
+  offs.push(model.subscribe(render, { drawsInto: box }));
   return () => { offs.forEach((o) => o()); box.remove(); };
 }

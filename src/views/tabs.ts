@@ -8,7 +8,7 @@ import type { ModelSource } from '../state/model';
 import { switchView } from '../state/intents';
 import { tr } from '../i18n';
 import { mountCircle } from './circle';
-import { el, on, setText } from '../ui/dom';
+import { el, on, setAttr, setText } from '../ui/dom';
 import type { Notices } from './notices';
 
 type Memory = { geometries: number; textures: number; programs?: number };
@@ -36,7 +36,7 @@ export function mountViewTabs(host: HTMLElement, store: Store, model: ModelSourc
     return b;
   });
   host.id = 'figure-panel';
-  host.setAttribute('role', 'tabpanel');
+  setAttr(host, 'role', 'tabpanel');
   let current: Mounted | null = null;
   let shown: View | null = null;
   let token = 0;
@@ -70,14 +70,14 @@ export function mountViewTabs(host: HTMLElement, store: Store, model: ModelSourc
     buttons[views.indexOf(next)]!.focus();
   }));
   const render = (s: Readonly<State>) => {
-    element.setAttribute('aria-label', tr(s.lang, 'view.tabs'));
+    setAttr(element, 'aria-label', tr(s.lang, 'view.tabs'));
     buttons.forEach((b, i) => {
       setText(b, tr(s.lang, `view.${views[i]!}`));
       const sel = s.view === views[i];
-      b.setAttribute('aria-selected', String(sel));
+      setAttr(b, 'aria-selected', String(sel));
       b.tabIndex = sel ? 0 : -1;
     });
-    host.setAttribute('aria-labelledby', `tab-${s.view}`);
+    setAttr(host, 'aria-labelledby', `tab-${s.view}`);
     void show(s.view);
   };
   render(store.get());
