@@ -70,6 +70,10 @@ function paperTable(text: LessonText, L: Lang): HTMLElement {
   return table;
 }
 
+/** cpwPieceError samples its piece (about 2 ms): while t plays the piece angle stays, so keep the last. */
+let cpwLast: [number, number] = [Number.NaN, Number.NaN];
+const lastCpw = (w: number): number => (Object.is(cpwLast[0], w) ? cpwLast[1] : (cpwLast = [w, cpwPieceError(w)])[1]);
+
 /** The live values the prose refers to, all from the maths core through the model. */
 export function liveValues(d: Model): Record<string, string> {
   const s = d.state;
@@ -100,7 +104,7 @@ export function liveValues(d: Model): Record<string, string> {
     residual: d.circle.status === 'ok' ? sci(L, d.circle.correctedResidual, 2) : '—',
     // issue 13: corrected pieces on the same nodes, and the 90° example
     pwAfter: p && ok ? angleText(L, angularError(p.pieceAngle) / RAD) : '—',
-    cpwAfter: p && ok ? angleText(L, cpwPieceError(p.pieceAngle) / RAD) : '—',
+    cpwAfter: p && ok ? angleText(L, lastCpw(p.pieceAngle) / RAD) : '—',
     ...sourceValues(L),
   };
 }

@@ -78,6 +78,16 @@ function whileOnScreen(target: Element, listener: ModelListener, current: () => 
     if (onScreen) catchUp();
   }, { threshold: [0, 1e-6] });
   io.observe(target);
+  // The observer reports after a frame is painted: a view scrolled into view with updates pending would
+  // show its old numbers for one frame. While updates are pending, each scroll checks before the paint.
+  let frame = 0;
+  const check = () => {
+    frame = 0;
+    const r = target.getBoundingClientRect();
+    if (pending && r.bottom > 0 && r.right > 0 && r.top < innerHeight && r.left < innerWidth && r.width > 0 && r.height > 0) catchUp();
+  };
+  const onScroll = () => { if (pending && !frame) frame = requestAnimationFrame(check); };
+  addEventListener('scroll', onScroll, { capture: true, passive: true });
   return {
     listener: (m, changed) => {
       if (onScreen && !pending) { listener(m, changed); return; }
@@ -86,7 +96,15 @@ function whileOnScreen(target: Element, listener: ModelListener, current: () => 
       if (onScreen) catchUp();
       else if (!handle) handle = idle(catchUp);
     },
-    stop: () => { io.disconnect(); if (handle) cancel(handle); handle = 0; pending = null; },
+    stop: () => {
+      io.disconnect();
+      removeEventListener('scroll', onScroll, { capture: true });
+      if (handle) cancel(handle);
+      if (frame) cancelAnimationFrame(frame);
+      handle = 0;
+      frame = 0;
+      pending = null;
+    },
   };
 }
 

@@ -47,6 +47,13 @@ export function moveLine(l: SVGLineElement, x1: number, y1: number, x2: number, 
     l.setAttribute('x1', px(x1)); l.setAttribute('y1', px(y1)); l.setAttribute('x2', px(x2)); l.setAttribute('y2', px(y2));
   }
 }
+/** Move an SVG text's anchor (its first x and y), as moveCircle does for circles. */
+export function moveText(t: SVGTextElement, x: number, y: number): void {
+  const xs = t.x?.baseVal;
+  const ys = t.y?.baseVal;
+  if (xs && ys && xs.numberOfItems === 1 && ys.numberOfItems === 1) { xs.getItem(0).value = num(x); ys.getItem(0).value = num(y); }
+  else { t.setAttribute('x', px(x)); t.setAttribute('y', px(y)); }
+}
 const num = (x: number): number => (Number.isFinite(x) ? Math.round(x * 100) / 100 : 0);
 
 /** Listen, and return the function that stops listening. */

@@ -14,7 +14,7 @@ import { revealed, type StagePart } from '../state/stage';
 import type { State } from '../state/schema';
 import type { Store } from '../state/store';
 import { angleText, degs, omegaText, pow10, fmt, tr } from '../i18n';
-import { clientToSvg, el, moveCircle, moveLine, on, px, setAttr, setText, svgEl } from '../ui/dom';
+import { clientToSvg, el, moveCircle, moveLine, moveText, on, px, setAttr, setText, svgEl } from '../ui/dom';
 import { dragPoints } from '../ui/drag';
 import { leaderLine, markerBox, overlaps, placeLabels, type Box, type LabelRequest } from './placer';
 
@@ -178,14 +178,14 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
   // Label boxes are measured from the rendered text once per text shape, class and font size: getBBox
   // forces a layout, which costs more than the whole figure's update. The figure's digits are tabular
   // (styles.css), so "Ω = 37.4°" and "Ω = 120.0°" share one measurement while A is dragged, and the
-  // lens's factors (×10 … ×10²⁴) are each measured once.
+  // lens's factors ×10⁴ … ×10²⁴ share one per number of exponent digits (superscript digits are one width).
   const shapes = new Map<string, Measured>();
   const classOf = new WeakMap<SVGTextElement, string>();
   let fontKey = '';
   const measure = (t: SVGTextElement): Measured => {
     let cls = classOf.get(t);
     if (cls === undefined) { cls = t.getAttribute('class') ?? ''; classOf.set(t, cls); }
-    const k = `${fontKey}|${cls}|${(t.textContent ?? '').replace(/\d/g, '0')}`;
+    const k = `${fontKey}|${cls}|${(t.textContent ?? '').replace(/\d/g, '0').replace(/[⁰¹²³⁴⁵⁶⁷⁸⁹]/g, '⁰')}`;
     const m = shapes.get(k);
     if (m) return m;
     const keep = [t.getAttribute('x'), t.getAttribute('y')];
@@ -200,8 +200,7 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
   };
   const putText = (t: SVGTextElement, b: Box) => {
     const m = measure(t);
-    setAttr(t, 'x', px(b.x - m.dx));
-    setAttr(t, 'y', px(b.y - m.dy));
+    moveText(t, b.x - m.dx, b.y - m.dy);
   };
 
   const show = (e: Element, v: boolean) => setAttr(e, 'visibility', v ? 'visible' : 'hidden');

@@ -183,9 +183,10 @@ describe.runIf(run)('the classroom', () => {
     expect(numbers).toEqual([1, 2, 3, 4, 5, 6, 7, 8, 9, 10]); // the paper's formulas, each typeset once
     expect(await page.locator('.lesson .katex-mathml').count()).toBe(10);
     await page.click('[data-demo="near"]');
-    await page.waitForTimeout(100);
-    expect(await readout(page, 'omega')).toBe('179.00°');
-    expect(await page.locator('.lesson [data-live="omega"]').first().textContent()).toBe('179.0°');
+    // the demo scrolls back to the stage: the readouts, off screen while the lesson was read, catch up as
+    // they come into view; the lesson, now off screen, in idle time (CATCH_UP_MS at most)
+    await expect.poll(() => readout(page, 'omega'), { timeout: 2000 }).toBe('179.00°');
+    await expect.poll(() => page.locator('.lesson [data-live="omega"]').first().textContent(), { timeout: 2000 }).toBe('179.0°');
     expect(errors).toEqual([]);
     await page.context().close();
   });

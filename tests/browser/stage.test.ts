@@ -328,4 +328,28 @@ describe.runIf(run)('the classroom stage', () => {
     expect(await page.evaluate(() => scrollY)).toBeGreaterThan(100);
     await context.close();
   });
+
+  it('a view off screen draws in idle time, not in the frame that answers the drag; on screen it draws at once', async () => {
+    // on a phone the δ plot is below the figure: while the reader drags on the figure it is off screen
+    const { page, errors } = await openPage(suite.browser, `${suite.base}#a=0&b=120&t=0.25`, { width: 390, height: 844 });
+    await page.evaluate(() => scrollTo(0, 0));
+    const markerAt = (t: number) => 64 + t * (480 - 64 - 16); // the δ plot's x scale (src/plots/frame.ts)
+    const cx = () => page.evaluate(() => Number(document.querySelector('[data-plot="delta-t"]')!.getAttribute('cx')));
+    const setAndRead = (t: number) => page.evaluate((tt) => {
+      const app = (window as unknown as { __app: { store: { set(p: object): void; flush(): void } } }).__app;
+      app.store.set({ t: tt });
+      app.store.flush();
+      return Number(document.querySelector('[data-plot="delta-t"]')!.getAttribute('cx'));
+    }, t);
+    await page.waitForTimeout(300);
+    expect(await page.locator('#delta-plot').evaluate((e) => e.getBoundingClientRect().top)).toBeGreaterThan(844);
+    expect(Math.abs((await cx()) - markerAt(0.25))).toBeLessThan(0.01);
+    expect(Math.abs((await setAndRead(0.75)) - markerAt(0.25))).toBeLessThan(0.01); // not drawn in the flush
+    await expect.poll(cx, { timeout: 1000 }).toBeCloseTo(markerAt(0.75), 1); // caught up in idle time
+    await page.locator('#delta-plot').scrollIntoViewIfNeeded();
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    expect(Math.abs((await setAndRead(0.5)) - markerAt(0.5))).toBeLessThan(0.01); // on screen: drawn at once
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
 });
