@@ -47,10 +47,44 @@ export function paletteCss(): string {
     + `@media (forced-colors: active) { :root:not(.presenting), :root.presenting, :root.presenting.projector-dark { ${forced} } }\n`;
 }
 
+/**
+ * The scheme for a state: presentation mode picks the projector palette (dark room or bright room), else the
+ * system's dark preference, else light. The same rule as the stylesheet's selectors (:root.presenting, …).
+ */
+export function schemeOf(presenting: boolean, projector: 'light' | 'dark', prefersDark: boolean): Scheme {
+  if (presenting) return projector === 'dark' ? 'presentDark' : 'present';
+  return prefersDark ? 'dark' : 'light';
+}
+
+/** Whether the system asks for a dark scheme (false where matchMedia does not exist). */
+export const prefersDark = (): boolean => typeof matchMedia === 'function' && matchMedia('(prefers-color-scheme: dark)').matches;
+
 /** The scheme in force in a document: presentation mode, else the system's dark preference, else light. */
 export function activeScheme(doc: Document = document): Scheme {
-  if (doc.documentElement.classList.contains('presenting')) return doc.documentElement.classList.contains('projector-dark') ? 'presentDark' : 'present';
-  return typeof matchMedia === 'function' && matchMedia('(prefers-color-scheme: dark)').matches ? 'dark' : 'light';
+  const root = doc.documentElement.classList;
+  return schemeOf(root.contains('presenting'), root.contains('projector-dark') ? 'dark' : 'light', prefersDark());
+}
+
+/**
+ * Colours only the 3-D scenes use, per scheme: the translucent globe and its graticule, the aeroplane's
+ * grey parts and the faint ghost of the end orientation. (The scene's background is the stage's CSS
+ * gradient of --c-panel and --c-bg behind a transparent canvas, so it follows the scheme by itself.)
+ * On a dark background they are lighter, so the sphere's outline and the ghost still read.
+ */
+export const SCENE_PALETTE = {
+  globe: { light: '#9ab3cc', dark: '#7f9cbb', present: '#9ab3cc', presentDark: '#8eabc9' },
+  graticule: { light: '#7b8794', dark: '#9aa6b4', present: '#5b6472', presentDark: '#aab5c2' },
+  metal: { light: '#b8c0ca', dark: '#8d96a1', present: '#b8c0ca', presentDark: '#9aa3ad' },
+  ghost: { light: '#cccccc', dark: '#b0b8c2', present: '#aaaaaa', presentDark: '#c5ccd5' },
+} as const;
+
+export type SceneToken = ColorToken | keyof typeof SCENE_PALETTE;
+
+/** Every colour a 3-D scene draws with in a scheme, as numbers for three.js (method colours, ink, the scene's own). */
+export function sceneHex(scheme: Scheme): Record<SceneToken, number> {
+  const out = {} as Record<SceneToken, number>;
+  for (const [k, v] of [...Object.entries(PALETTE), ...Object.entries(SCENE_PALETTE)]) out[k as SceneToken] = parseInt(v[scheme].slice(1), 16);
+  return out;
 }
 
 /** Adds the generated custom properties to the document once (a <style> element first in <head>). */

@@ -195,7 +195,7 @@ export const KEYS = {
   cpw: key(bool, false, true),
   // issue 15: `#embed=circle` (delta, error, sphere, rotation, lab) shows that one figure, for an iframe
   embed: key(oneOf(EMBEDS), 'none' as Embed, true),
-  // issue 10: the classroom stage. `step` reveals the circle's construction up to that step (the last
+  // issue 10: the classroom stage. `step` reveals the construction (circle and sphere) up to that step (the last
   // step shows everything, so a link without it shows the whole figure); `plot` is the one plot the
   // projector layout shows beside the figure; `projector` is its palette (dark room or bright room).
   step: key(intRange(1, CONSTRUCTION_STEPS), CONSTRUCTION_STEPS, true),

@@ -9,7 +9,7 @@ import { matchingPreset, nudgeOmega, omegaOf, preset, PRESETS, reset, setOmega, 
 import { fieldNumber, mountNumberField } from './fields';
 import { el, on, setAttr, setText } from '../ui/dom';
 import type { Notices } from './notices';
-import { revealStepPatch } from './steps';
+import { revealsSteps, revealStepPatch } from './steps';
 import { A11Y_SHORTCUTS } from '../a11y';
 import { ownsKey } from '../ui/keys';
 
@@ -35,11 +35,11 @@ export const SHORTCUTS: Shortcut[] = [
   { keys: ['[', ']'], show: '[ ]', text: 'keys.omegaView', run: (ctx, e) => act((s) => nudgeOmega(s, e.key === ']' ? 1 : -1))(ctx) },
   { keys: ['1', '2', '3', '4', '5', '6'], show: '1 – 6', text: 'keys.presetsView', run: (ctx, e) => act((s) => preset(s, PRESETS[Number(e.key) - 1]!))(ctx) },
   {
-    // issue 10: the construction step by step on the circle (a presenter's remote sends Page Down / Page Up)
+    // issue 10: the construction step by step on the circle and the sphere (a presenter's remote sends Page Down / Page Up)
     keys: [',', '.', 'PageUp', 'PageDown'], show: ', .', text: 'keys.construction',
     run: (ctx, e) => {
       const s = ctx.store.get();
-      if (s.view !== 'circle') return false;
+      if (!revealsSteps(s.view)) return false;
       ctx.store.set(revealStepPatch(s, e.key === '.' || e.key === 'PageDown' ? 1 : -1));
       return true;
     },

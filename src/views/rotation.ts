@@ -4,8 +4,8 @@
  * q ≡ −q choice: taking the long way turns 360° − θ instead of θ.
  */
 import {
-  AmbientLight, BoxGeometry, Color, ConeGeometry, DirectionalLight, EdgesGeometry, Group, Mesh,
-  MeshStandardMaterial, type BufferGeometry, type ColorRepresentation,
+  AmbientLight, BoxGeometry, ConeGeometry, DirectionalLight, EdgesGeometry, Group, Mesh,
+  MeshStandardMaterial, type BufferGeometry,
 } from 'three';
 import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 import { LineSegments2 } from 'three/examples/jsm/lines/LineSegments2.js';
@@ -18,7 +18,7 @@ import { degs, fmt, pct, tr, type MessageKey } from '../i18n';
 import { el, on, setAttr, setText } from '../ui/dom';
 import { checkTyped, fieldNumber } from './fields';
 import { createGlView, type GlView } from './gl';
-import { HEX } from './palette';
+import { followScheme } from './palette';
 import type { Notices } from './notices';
 
 const RAD = Math.PI / 180;
@@ -44,12 +44,12 @@ function planeParts(): Array<{ geom: BufferGeometry; body: boolean; at?: [number
 
 const SCALE = 1.3;
 
-/** A solid aeroplane (slerp's, or the faint ghost of the end orientation). */
-function plane(color: ColorRepresentation, opacity = 1): Group {
+/** A solid aeroplane (slerp's, or the faint ghost of the end orientation); its colours are set by the caller. */
+function plane(opacity = 1): { group: Group; body: MeshStandardMaterial; grey: MeshStandardMaterial } {
   const g = new Group();
   // a little of its own colour as emission: the faces turned from the light keep the method's colour
-  const body = new MeshStandardMaterial({ color, roughness: 0.5, metalness: 0.1, emissive: color, emissiveIntensity: 0.45 });
-  const grey = new MeshStandardMaterial({ color: 0xb8c0ca, roughness: 0.6 });
+  const body = new MeshStandardMaterial({ roughness: 0.5, metalness: 0.1, emissiveIntensity: 0.45 });
+  const grey = new MeshStandardMaterial({ roughness: 0.6 });
   if (opacity < 1) for (const m of [body, grey]) { m.transparent = true; m.opacity = opacity; m.depthWrite = false; }
   for (const p of planeParts()) {
     const mesh = new Mesh(p.geom, p.body ? body : grey);
@@ -58,16 +58,16 @@ function plane(color: ColorRepresentation, opacity = 1): Group {
     g.add(mesh);
   }
   g.scale.setScalar(SCALE);
-  return g;
+  return { group: g, body, grey };
 }
 
 /**
  * The same aeroplane as an outline 3 px wide, drawn over everything: nlerp's and piecewise nlerp's copies.
  * (WebGL draws plain lines 1 px wide; LineSegments2 draws them as screen-space quads of any width.)
  */
-function outline(color: ColorRepresentation, order: number): { group: Group; material: LineMaterial } {
+function outline(order: number): { group: Group; material: LineMaterial } {
   const g = new Group();
-  const mat = new LineMaterial({ color: new Color(color).getHex(), linewidth: 3, depthTest: false, transparent: true, opacity: 0.95 });
+  const mat = new LineMaterial({ linewidth: 3, depthTest: false, transparent: true, opacity: 0.95 });
   for (const p of planeParts()) {
     const edges = new EdgesGeometry(p.geom, 20);
     const lines = new LineSegments2(new LineSegmentsGeometry().fromEdgesGeometry(edges), mat);
@@ -154,10 +154,27 @@ export function mountRotation(host: HTMLElement, store: Store, model: ModelSourc
     // One large object, the three methods overlaid: slerp solid, nlerp and piecewise nlerp as outlines, so
     // a difference of a degree shows as outlines drifting off the solid body (side by side it could not be seen).
     // nlerp's outline is drawn last: with one piece, piecewise nlerp is nlerp and lies under it
-    const outlines = [outline(HEX.nlerp, 11), outline(HEX.piecewise, 10)];
-    const planes = [plane(HEX.slerp), ...outlines.map((o) => o.group)];
-    const ghost = plane(0xcccccc, 0.16);
+    const outlines = [outline(11), outline(10)];
+    const solid = plane();
+    const planes = [solid.group, ...outlines.map((o) => o.group)];
+    const ghostPlane = plane(0.16);
+    const ghost = ghostPlane.group;
     scene.add(ghost, ...planes);
+    // the colours of the scheme in force, set in place when it changes (the projector's dark palette too)
+    offs.push(followScheme(model, (C, scheme) => {
+      solid.body.color.setHex(C.slerp);
+      solid.body.emissive.setHex(C.slerp);
+      solid.grey.color.setHex(C.metal);
+      ghostPlane.body.color.setHex(C.ghost);
+      ghostPlane.body.emissive.setHex(C.ghost);
+      ghostPlane.grey.color.setHex(C.metal);
+      outlines[0]!.material.color.setHex(C.nlerp);
+      outlines[1]!.material.color.setHex(C.piecewise);
+      wrap.dataset.scheme = scheme;
+      wrap.dataset.sceneSlerp = `#${solid.body.color.getHexString()}`;
+      wrap.dataset.sceneNlerp = `#${outlines[0]!.material.color.getHexString()}`;
+      view!.request();
+    }));
     draw = () => {
       camera.updateMatrixWorld();
       for (const o of outlines) o.material.resolution.set(view!.canvas.clientWidth, view!.canvas.clientHeight);

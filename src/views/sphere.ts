@@ -2,10 +2,13 @@
  * The construction on the sphere S²: A and B dragged on the surface (a pure projectToSphere of the pointer
  * ray), the great-circle arc, chord AB, E, F, M, K, the slerp and nlerp trails and equal-t ticks, and the
  * subdivision nodes with the piecewise-nlerp point. Dragging empty space orbits the camera instead.
+ * `step` reveals the construction in the circle's order (src/state/stage.ts), and the colours follow the
+ * scheme in force (the projector's dark palette included), recoloured in place.
  */
 import {
   AmbientLight, BufferAttribute, BufferGeometry, DirectionalLight, FrontSide, Line, LineBasicMaterial, LineSegments,
   Mesh, MeshBasicMaterial, MeshPhongMaterial, Points, PointsMaterial, Raycaster, SphereGeometry, Vector2, Vector3,
+  type Color,
 } from 'three';
 import { closestOnSphere, MAX_DRAWN_NODES, projectToSphere } from '../math';
 import type { Model, ModelKey } from '../state/derive';
@@ -17,23 +20,28 @@ import { el, setAttr, setText, svgEl } from '../ui/dom';
 import { leaderLine, markerBox, placeLabels, type Box, type LabelRequest } from './placer';
 import { dragPoints } from '../ui/drag';
 import { createGlView, makeLabel, type GlView } from './gl';
-import { HEX } from './palette';
+import { followScheme, type SceneColors } from './palette';
+import { revealed, type StagePart } from '../state/stage';
+import type { SceneToken } from '../methods/palette';
 import { mountSphereHandles, type SphereHandles } from '../a11y/sphereHandles';
 
 const ARC_N = 129;
 const TICKS = 21;
 
-function lineOf(count: number, color: number, opacity = 1): Line {
+function lineOf(count: number, opacity = 1): Line {
   const g = new BufferGeometry();
   g.setAttribute('position', new BufferAttribute(new Float32Array(count * 3), 3));
-  return new Line(g, new LineBasicMaterial({ color, transparent: opacity < 1, opacity }));
+  return new Line(g, new LineBasicMaterial({ transparent: opacity < 1, opacity }));
 }
 
-function pointsOf(count: number, color: number, size: number): Points {
+function pointsOf(count: number, size: number): Points {
   const g = new BufferGeometry();
   g.setAttribute('position', new BufferAttribute(new Float32Array(count * 3), 3));
-  return new Points(g, new PointsMaterial({ color, size, sizeAttenuation: false }));
+  return new Points(g, new PointsMaterial({ size, sizeAttenuation: false }));
 }
+
+/** The part of the circle's construction each listed point belongs to (what `step` reveals it with). */
+const LIST_PART: Record<'A' | 'B' | 'E' | 'F' | 'M' | 'K', StagePart> = { A: 'base', B: 'base', E: 'E', F: 'F', M: 'M', K: 'K' };
 
 function setPositions(obj: Line | Points, pts: ReadonlyArray<ArrayLike<number>>, scale = 1, count = pts.length): void {
   const attr = obj.geometry.getAttribute('position') as BufferAttribute;
@@ -57,8 +65,10 @@ export function mountSphere(host: HTMLElement, store: Store, model: ModelSource)
   const message = el('div', { class: 'figure-notice', role: 'status', hidden: '' });
   const list = el('ul', { class: 'coords' });
   const items = new Map<string, HTMLElement>();
+  const rows = new Map<keyof typeof LIST_PART, HTMLElement>();
   for (const n of ['A', 'B', 'E', 'F', 'M', 'K'] as const) {
     const li = el('li', {});
+    rows.set(n, li);
     li.append(el('span', { class: 'coord-name' }, n));
     const v = el('span', { 'data-point3d': n });
     li.append(v);
@@ -87,9 +97,16 @@ export function mountSphere(host: HTMLElement, store: Store, model: ModelSource)
     }
     wrap.dataset.status = c.status;
   };
+  // the list reveals its points with the figure (and without WebGL it is the figure)
+  const revealList = (step: number) => {
+    for (const [k, li] of rows) li.hidden = !revealed(LIST_PART[k], step);
+    wrap.dataset.step = String(step);
+  };
   fillCoords(model.get());
+  revealList(model.get().state.step);
   offs.push(model.subscribe((m, changed) => {
     if (changed.has('sphere')) fillCoords(m);
+    if (changed.has('step')) revealList(m.state.step);
     if (changed.has('lang') && messageKey) showMessage(messageKey);
   }));
 
@@ -107,9 +124,15 @@ export function mountSphere(host: HTMLElement, store: Store, model: ModelSource)
     const sun = new DirectionalLight(0xffffff, 1.4);
     sun.position.set(3, 4, 5);
     scene.add(sun);
-    const globe = new Mesh(new SphereGeometry(1, 64, 48), new MeshPhongMaterial({
-      color: 0x9ab3cc, transparent: true, opacity: 0.22, depthWrite: false, side: FrontSide, shininess: 40,
-    }));
+    // every material with the palette token it is painted in, recoloured when the scheme changes
+    const paint: Array<[{ color: Color }, SceneToken]> = [];
+    const painted = <T extends { material: { color: Color } | unknown }>(o: T, token: SceneToken): T => {
+      paint.push([o.material as { color: Color }, token]);
+      return o;
+    };
+    const globe = painted(new Mesh(new SphereGeometry(1, 64, 48), new MeshPhongMaterial({
+      transparent: true, opacity: 0.22, depthWrite: false, side: FrontSide, shininess: 40,
+    })), 'globe');
     scene.add(globe);
     // Graticule: meridians every 30°, parallels every 30°.
     const grat: number[] = [];
@@ -132,27 +155,35 @@ export function mountSphere(host: HTMLElement, store: Store, model: ModelSource)
     }
     const gg = new BufferGeometry();
     gg.setAttribute('position', new BufferAttribute(new Float32Array(grat), 3));
-    scene.add(new LineSegments(gg, new LineBasicMaterial({ color: 0x7b8794, transparent: true, opacity: 0.28 })));
+    scene.add(painted(new LineSegments(gg, new LineBasicMaterial({ transparent: true, opacity: 0.28 })), 'graticule'));
 
-    const arc = lineOf(ARC_N, HEX.slerp, 0.45);
-    const chord = lineOf(2, HEX.ink);
-    const rayF = lineOf(2, HEX.nlerp);
-    const rayM = lineOf(2, HEX.slerp);
-    const trailM = lineOf(ARC_N, HEX.slerp);
-    const trailF = lineOf(ARC_N, HEX.nlerp);
-    const ticksM = pointsOf(TICKS, HEX.slerp, 6);
-    const ticksF = pointsOf(TICKS, HEX.nlerp, 6);
-    const nodes = pointsOf(MAX_DRAWN_NODES, HEX.piecewise, 9);
+    const arc = painted(lineOf(ARC_N, 0.45), 'slerp');
+    const chord = painted(lineOf(2), 'ink');
+    const rayF = painted(lineOf(2), 'nlerp');
+    const rayM = painted(lineOf(2), 'slerp');
+    const trailM = painted(lineOf(ARC_N), 'slerp');
+    const trailF = painted(lineOf(ARC_N), 'nlerp');
+    const ticksM = painted(pointsOf(TICKS, 6), 'slerp');
+    const ticksF = painted(pointsOf(TICKS, 6), 'nlerp');
+    const nodes = painted(pointsOf(MAX_DRAWN_NODES, 9), 'piecewise');
     scene.add(arc, chord, rayF, rayM, trailM, trailF, ticksM, ticksF, nodes);
-    const ball = (color: number, r: number) => {
-      const m = new Mesh(new SphereGeometry(r, 20, 14), new MeshBasicMaterial({ color }));
+    const ball = (token: SceneToken, r: number) => {
+      const m = painted(new Mesh(new SphereGeometry(r, 20, 14), new MeshBasicMaterial()), token);
       scene.add(m);
       return m;
     };
     const marks = {
-      O: ball(HEX.ink, 0.025), A: ball(HEX.ink, 0.045), B: ball(HEX.ink, 0.045), E: ball(HEX.nlerp, 0.03),
-      F: ball(HEX.nlerp, 0.04), M: ball(HEX.slerp, 0.04), K: ball(HEX.slerp, 0.03), P: ball(HEX.piecewise, 0.036),
+      O: ball('ink', 0.025), A: ball('ink', 0.045), B: ball('ink', 0.045), E: ball('nlerp', 0.03),
+      F: ball('nlerp', 0.04), M: ball('slerp', 0.04), K: ball('slerp', 0.03), P: ball('piecewise', 0.036),
     };
+    offs.push(followScheme(model, (C: SceneColors, scheme) => {
+      for (const [mat, token] of paint) mat.color.setHex(C[token]);
+      // what the scene now draws with, read back from its materials (for tests and the curious)
+      wrap.dataset.scheme = scheme;
+      wrap.dataset.sceneInk = `#${marks.A.material.color.getHexString()}`;
+      wrap.dataset.sceneSlerp = `#${marks.M.material.color.getHexString()}`;
+      view!.request();
+    }));
     const labels = Object.fromEntries(Object.keys(marks).map((k) => [k, makeLabel(overlay, k, `gl-label gl-label-placed gl-label-${k}`)])) as Record<keyof typeof marks, HTMLElement>;
     for (const [k, l] of Object.entries(labels)) l.dataset.label = k;
     // Leader lines for labels the placer had to move away from their point.
@@ -173,15 +204,21 @@ export function mountSphere(host: HTMLElement, store: Store, model: ModelSource)
       const s = m.state;
       const c = m.sphere;
       const ok = c.status === 'ok';
+      // the reveal step, in the circle's order: A, B, O and the arc; the chord; E; F; M; K; ticks and trails; nodes and P
+      const step = s.step;
       marks.A.position.set(...s.sa);
       marks.B.position.set(...s.sb);
       for (const [k, p] of [['E', c.E], ['F', c.F], ['M', c.M], ['K', c.K]] as const) {
         marks[k].position.set(p[0]!, p[1]!, p[2]!);
-        marks[k].visible = ok;
+        marks[k].visible = ok && revealed(k, step);
       }
       setPositions(rayF, [O3, c.F]);
       setPositions(rayM, [O3, c.M]);
-      for (const o of [arc, rayF, rayM, trailM, trailF, ticksM, ticksF]) o.visible = ok;
+      arc.visible = ok;
+      chord.visible = revealed('chord', step);
+      rayF.visible = marks.F.visible;
+      rayM.visible = marks.M.visible;
+      for (const o of [trailM, trailF, ticksM, ticksF]) o.visible = ok && revealed('ticks', step);
       // The arc, the chord and the equal-t ticks depend on A and B only: rebuilt when they change.
       if (m.sphereArc !== lastArc) {
         setPositions(chord, [s.sa, s.sb]);
@@ -197,7 +234,7 @@ export function mountSphere(host: HTMLElement, store: Store, model: ModelSource)
         setPositions(trailM, m.sphereTrails.slerp, 1.012, m.sphereTrails.count);
         setPositions(trailF, m.sphereTrails.nlerp, 0.988, m.sphereTrails.count);
       }
-      const showNodes = ok && s.subdivision && m.nodes.length > 2 && m.piecewise !== null;
+      const showNodes = ok && revealed('nodes', step) && s.subdivision && m.nodes.length > 2 && m.piecewise !== null;
       nodes.visible = showNodes;
       marks.P.visible = showNodes;
       if (showNodes) {
@@ -289,7 +326,7 @@ export function mountSphere(host: HTMLElement, store: Store, model: ModelSource)
       onEnd: () => { view!.controls.enabled = true; },
     }, { capture: true }));
     offs.push(model.subscribe((_, changed) => {
-      if (['sphere', 'sphereArc', 'nodes', 'piecewise', 'subdivision', 'lang'].some((k) => changed.has(k as ModelKey))) view!.request();
+      if (['sphere', 'sphereArc', 'nodes', 'piecewise', 'subdivision', 'lang', 'step'].some((k) => changed.has(k as ModelKey))) view!.request();
     }));
     view.request();
   }

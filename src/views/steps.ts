@@ -1,7 +1,8 @@
 /**
  * The construction step by step, as the paper builds it: previous/next buttons, "step k of n" and one
  * sentence saying what the step added. The step is a store key (`step=` in the link), so a teacher can
- * open the lesson at step 1 and build the figure in front of the class. Shown with the circle figure.
+ * open the lesson at step 1 and build the figure in front of the class. Shown with the circle and the
+ * sphere (they reveal the same parts in the same order; the sphere's captions say sphere and great circle).
  */
 import { CONSTRUCTION_STEPS, type State } from '../state/schema';
 import type { Store } from '../state/store';
@@ -13,7 +14,11 @@ export function revealStepPatch(s: Readonly<State>, dir: number): Partial<State>
   return { step: Math.min(CONSTRUCTION_STEPS, Math.max(1, Math.round(s.step + dir))) };
 }
 
-export const stepCaptionKey = (step: number): MessageKey => `step.caption${step}` as MessageKey;
+export const stepCaptionKey = (step: number, view: State['view'] = 'circle'): MessageKey =>
+  (view === 'sphere' ? `step.sphereCaption${step}` : `step.caption${step}`) as MessageKey;
+
+/** The views that reveal their construction step by step. */
+export const revealsSteps = (view: State['view']): boolean => view === 'circle' || view === 'sphere';
 
 export function mountSteps(host: HTMLElement, store: Store): () => void {
   const bar = el('div', { class: 'steps', role: 'group' });
@@ -29,7 +34,7 @@ export function mountSteps(host: HTMLElement, store: Store): () => void {
   ];
   const render = (s: Readonly<State>) => {
     const L = s.lang;
-    bar.hidden = s.view !== 'circle';
+    bar.hidden = !revealsSteps(s.view);
     setAttr(bar, 'aria-label', tr(L, 'step.group'));
     setAttr(prev, 'aria-label', tr(L, 'step.prev'));
     prev.title = tr(L, 'step.prev');
@@ -38,7 +43,7 @@ export function mountSteps(host: HTMLElement, store: Store): () => void {
     setAttr(prev, 'aria-disabled', String(s.step <= 1));
     setAttr(next, 'aria-disabled', String(s.step >= CONSTRUCTION_STEPS));
     setText(count, tr(L, 'step.count', { k: s.step, n: CONSTRUCTION_STEPS }));
-    setText(caption, tr(L, stepCaptionKey(s.step)));
+    setText(caption, tr(L, stepCaptionKey(s.step, s.view)));
     bar.dataset.step = String(s.step);
   };
   render(store.get());
