@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { construction } from '../../src/math';
+import { PALETTE } from '../../src/methods/palette';
 import { chromiumAvailable, launch, openPage, serve, SHOTS } from './harness';
 import { browserSuite } from './suite';
 
@@ -41,6 +42,54 @@ async function colours(page: Page, targets: Record<string, [number, number, numb
     return out;
   }, { png, targets });
 }
+
+/** Pixels near each named colour in the WebGL canvas itself (rendered now and copied at once: no HTML label counts). */
+const scenePixels = (page: Page, sel: string, targets: Record<string, [number, number, number]>) => page.evaluate(({ sel, targets }) => {
+  const gl = document.querySelector<HTMLCanvasElement>(sel)!;
+  gl.dispatchEvent(new CustomEvent('render-now'));
+  const c = document.createElement('canvas');
+  c.width = gl.width;
+  c.height = gl.height;
+  const g = c.getContext('2d')!;
+  g.drawImage(gl, 0, 0);
+  const d = g.getImageData(0, 0, c.width, c.height).data;
+  const out: Record<string, number> = {};
+  for (const [k, [r, gg, b]] of Object.entries(targets)) {
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i + 3]! > 200 && Math.abs(d[i]! - r) + Math.abs(d[i + 1]! - gg) + Math.abs(d[i + 2]! - b) < 40) n++;
+    out[k] = n;
+  }
+  return out;
+}, { sel, targets });
+
+const rgb = (hex: string): [number, number, number] => [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16)) as [number, number, number];
+
+/** Count every WebGL context the page asks for from now on (the sphere's probe included). */
+const countContexts = (page: Page) => page.evaluate(() => {
+  const w = window as unknown as { __contexts: number };
+  w.__contexts = 0;
+  const orig = HTMLCanvasElement.prototype.getContext;
+  HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
+    if (/webgl/.test(type)) w.__contexts++;
+    return (orig as (...a: unknown[]) => unknown).call(this, type, ...rest);
+  } as typeof orig;
+  (document.querySelector('.gl-canvas') as unknown as { __mark: boolean }).__mark = true;
+});
+const contextsSince = (page: Page) => page.evaluate(() => ({
+  contexts: (window as unknown as { __contexts: number }).__contexts,
+  sameCanvas: (document.querySelector('.gl-canvas') as unknown as { __mark?: boolean } | null)?.__mark === true,
+}));
+
+const setState = (page: Page, patch: object) => page.evaluate(async (p) => {
+  (window as unknown as { __app: { store: { set(p: object): void } } }).__app.store.set(p);
+  await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+}, patch);
+
+/** The sphere's labels that are shown, with their boxes. */
+const shownLabels = (page: Page) => page.evaluate(() => [...document.querySelectorAll<HTMLElement>('.gl-overlay [data-label]')]
+  .filter((l) => !l.hidden).map((l) => { const r = l.getBoundingClientRect(); return { name: l.dataset.label!, x: r.x, y: r.y, w: r.width, h: r.height }; }));
+const shownRows = (page: Page) => page.evaluate(() => [...document.querySelectorAll<HTMLElement>('[data-point3d]')]
+  .filter((e) => !e.closest('li')!.hidden).map((e) => e.dataset.point3d!));
 
 async function waitForSphere(page: Page) {
   await page.waitForSelector('.figure-host[data-loaded="sphere"]');
@@ -158,6 +207,121 @@ describe.runIf(run)('the sphere view in Chromium', () => {
     await expect.poll(() => page.locator('[data-field-error="qb"]').textContent()).toMatch(/\(0, 0, 0\)/);
     expect(await page.getAttribute('#qb-0', 'aria-invalid')).toBe('true');
     expect(await rot('rotation')).toBe('240.0°');
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+  it('step= reveals the sphere in the circle’s order: fewer labelled points and rows at step 2, the . key and ▶ add the next part, labels never overlap', async () => {
+    const { page, errors } = await openPage(suite.browser, `${suite.base}#view=sphere&t=0.3&step=2`);
+    await waitForSphere(page);
+    const names = async () => (await shownLabels(page)).map((l) => l.name).sort();
+    expect(await names()).toEqual(['A', 'B', 'O']);
+    expect(await shownRows(page)).toEqual(['A', 'B']);
+    expect(await page.locator('.steps').isVisible()).toBe(true);
+    expect(await page.locator('[data-step-caption]').textContent()).toMatch(/chord AB.*sphere/);
+    const nlerp = rgb(PALETTE.nlerp.light);
+    const slerp = rgb(PALETTE.slerp.light);
+    // nothing of nlerp's is drawn before F (step 4); the chord is
+    expect((await scenePixels(page, '.gl-canvas', { nlerp })).nlerp).toBeLessThan(5);
+    await page.keyboard.press('.');
+    await page.waitForTimeout(80);
+    expect(await names()).toEqual(['A', 'B', 'E', 'O']);
+    expect(await page.locator('.sphere-figure').getAttribute('data-step')).toBe('3');
+    const seen: string[][] = [];
+    const px: number[] = [];
+    for (let step = 3; step <= 8; step++) {
+      if (step > 3) {
+        if (step % 2) await page.keyboard.press('.'); else await page.click('[data-action="step-next"]');
+        await page.waitForTimeout(80);
+      }
+      const labels = await shownLabels(page);
+      seen.push(labels.map((l) => l.name).sort());
+      for (const [i, a] of labels.entries()) {
+        for (const b of labels.slice(i + 1)) {
+          const ov = Math.min(a.x + a.w, b.x + b.w) - Math.max(a.x, b.x) > 0.5 && Math.min(a.y + a.h, b.y + b.h) - Math.max(a.y, b.y) > 0.5;
+          expect(ov, `step ${step}: ${a.name} and ${b.name}`).toBe(false);
+        }
+      }
+      px.push((await scenePixels(page, '.gl-canvas', { slerp })).slerp!);
+    }
+    expect(seen).toEqual([
+      ['A', 'B', 'E', 'O'], ['A', 'B', 'E', 'F', 'O'], ['A', 'B', 'E', 'F', 'M', 'O'], ['A', 'B', 'E', 'F', 'K', 'M', 'O'],
+      ['A', 'B', 'E', 'F', 'K', 'M', 'O'], ['A', 'B', 'E', 'F', 'K', 'M', 'O', 'P'],
+    ]);
+    // step 7 adds the ticks and trails: many more slerp pixels than step 6
+    expect(px[4]!).toBeGreaterThan(px[3]! + 100);
+    expect(await shownRows(page)).toEqual(['A', 'B', 'E', 'F', 'M', 'K']);
+    // a link without step= shows the whole figure
+    const all = await openPage(suite.browser, `${suite.base}#view=sphere&t=0.3`);
+    await waitForSphere(all.page);
+    expect((await shownLabels(all.page)).length).toBe(8);
+    await page.screenshot({ path: `${SHOTS}/sphere-step8.png` });
+    expect([...errors, ...all.errors]).toEqual([]);
+    await page.context().close();
+    await all.page.context().close();
+  });
+
+  it('the dark projector palette recolours the sphere and the rotation scenes in place: the palette’s values, no new WebGL context', async () => {
+    const { page, errors } = await openPage(suite.browser, `${suite.base}#view=sphere&t=0.3`, { width: 1920, height: 1080 });
+    await waitForSphere(page);
+    const fig = page.locator('.sphere-figure');
+    expect(await fig.getAttribute('data-scheme')).toBe('light');
+    expect(await fig.getAttribute('data-scene-ink')).toBe(PALETTE.ink.light);
+    await page.keyboard.press('p');
+    await page.waitForTimeout(200);
+    await countContexts(page);
+    const before = await page.evaluate(() => (window as unknown as { __app: { debug: { info(): unknown } } }).__app.debug.info());
+    expect(await fig.getAttribute('data-scheme')).toBe('present');
+    expect(await fig.getAttribute('data-scene-ink')).toBe(PALETTE.ink.present);
+    const dark = { ink: rgb(PALETTE.ink.presentDark), slerp: rgb(PALETTE.slerp.presentDark), nlerp: rgb(PALETTE.nlerp.presentDark) };
+    const bright = await scenePixels(page, '.gl-canvas', dark);
+    await setState(page, { projector: 'dark' });
+    expect(await fig.getAttribute('data-scheme')).toBe('presentDark');
+    expect(await fig.getAttribute('data-scene-ink')).toBe(PALETTE.ink.presentDark);
+    expect(await fig.getAttribute('data-scene-slerp')).toBe(PALETTE.slerp.presentDark);
+    const inDark = await scenePixels(page, '.gl-canvas', dark);
+    for (const k of ['ink', 'slerp', 'nlerp'] as const) {
+      expect(inDark[k], k).toBeGreaterThan(30);
+      expect(inDark[k], k).toBeGreaterThan(4 * bright[k]!);
+    }
+    await page.screenshot({ path: `${SHOTS}/sphere-projector-dark.png` });
+    // and back: the bright-room colours again, still the same canvas and context
+    await setState(page, { projector: 'light' });
+    expect(await fig.getAttribute('data-scene-ink')).toBe(PALETTE.ink.present);
+    expect(await contextsSince(page)).toEqual({ contexts: 0, sameCanvas: true });
+    expect(await page.evaluate(() => (window as unknown as { __app: { debug: { info(): unknown } } }).__app.debug.info())).toEqual(before);
+    // the rotation view (a new view, so a new context), then the dark palette: recoloured in place
+    await setState(page, { view: 'rotation' });
+    await page.waitForSelector('.figure-host[data-loaded="rotation"]');
+    await page.waitForTimeout(200);
+    const rot = page.locator('.rotation-figure');
+    expect(await rot.getAttribute('data-scene-slerp')).toBe(PALETTE.slerp.present);
+    await countContexts(page);
+    await setState(page, { projector: 'dark' });
+    expect(await rot.getAttribute('data-scheme')).toBe('presentDark');
+    expect(await rot.getAttribute('data-scene-slerp')).toBe(PALETTE.slerp.presentDark);
+    expect(await rot.getAttribute('data-scene-nlerp')).toBe(PALETTE.nlerp.presentDark);
+    expect(await contextsSince(page)).toEqual({ contexts: 0, sameCanvas: true });
+    await page.screenshot({ path: `${SHOTS}/rotation-projector-dark.png` });
+    // leaving presentation: the system's (light) scheme again
+    await page.keyboard.press('Escape');
+    await setState(page, {});
+    expect(await rot.getAttribute('data-scheme')).toBe('light');
+    expect(await rot.getAttribute('data-scene-slerp')).toBe(PALETTE.slerp.light);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('follows the system’s dark scheme, live, on the same context', async () => {
+    const { page, errors } = await openPage(suite.browser, `${suite.base}#view=sphere&t=0.3`, { colorScheme: 'dark' });
+    await waitForSphere(page);
+    const fig = page.locator('.sphere-figure');
+    expect(await fig.getAttribute('data-scheme')).toBe('dark');
+    expect(await fig.getAttribute('data-scene-slerp')).toBe(PALETTE.slerp.dark);
+    await countContexts(page);
+    await page.emulateMedia({ colorScheme: 'light' });
+    await expect.poll(() => fig.getAttribute('data-scene-slerp')).toBe(PALETTE.slerp.light);
+    expect(await fig.getAttribute('data-scene-ink')).toBe(PALETTE.ink.light);
+    expect(await contextsSince(page)).toEqual({ contexts: 0, sameCanvas: true });
     expect(errors).toEqual([]);
     await page.context().close();
   });

@@ -10,7 +10,7 @@ import { cpwPieceError, planCorrectedPieces, planPiecesForAngle, correctedPiecew
 import { METHODS, publishedArcBound, type MethodRecord } from '../../src/methods/registry';
 import { buildConfigs, makePairs, toFloat32 } from '../../src/methods/measure';
 import { LOCALES } from '../../src/i18n';
-import { PALETTE, hexOf, paletteCss } from '../../src/methods/palette';
+import { PALETTE, SCENE_PALETTE, hexOf, paletteCss, sceneHex, schemeOf, type Scheme } from '../../src/methods/palette';
 import { readFileSync } from 'node:fs';
 
 const DEG = Math.PI / 180;
@@ -270,6 +270,24 @@ describe('the method registry', () => {
     }
     // the stylesheet no longer defines method colours of its own
     expect(readFileSync('src/styles.css', 'utf8')).not.toMatch(/--c-(slerp|nlerp|corrected|piecewise)\s*:/);
+  });
+
+  it('the 3-D scenes take the scheme in force: presentation picks the projector palette, else the system scheme', () => {
+    expect(schemeOf(false, 'light', false)).toBe('light');
+    expect(schemeOf(false, 'dark', false)).toBe('light'); // the projector palette only applies while presenting
+    expect(schemeOf(false, 'light', true)).toBe('dark');
+    expect(schemeOf(true, 'light', true)).toBe('present');
+    expect(schemeOf(true, 'dark', false)).toBe('presentDark');
+    for (const scheme of ['light', 'dark', 'present', 'presentDark'] as Scheme[]) {
+      const c = sceneHex(scheme);
+      for (const [token, v] of [...Object.entries(PALETTE), ...Object.entries(SCENE_PALETTE)]) {
+        expect(v[scheme], `${token} ${scheme}`).toMatch(/^#[0-9a-f]{6}$/);
+        expect(c[token as keyof typeof c]).toBe(parseInt(v[scheme].slice(1), 16));
+      }
+    }
+    // the light scheme keeps the scene's earlier colours
+    expect(sceneHex('light').globe).toBe(0x9ab3cc);
+    expect(sceneHex('light').ink).toBe(hexOf('ink'));
   });
 });
 
