@@ -1,8 +1,9 @@
 /**
  * npm run bench:browser: interaction and load budgets in Chromium (numbers, not a test).
- * - Drags A around the circle for 5 s, then plays the animation for 5 s, every view of the first screen
- *   live, recording the main-thread time of each store update (?perf) and every long task.
- * - The same on the sphere view.
+ * - Drags A around the circle for 5 s with a mouse moving at 60 Hz, then plays the animation for 5 s,
+ *   every view of the first screen live, recording the main-thread time of each store update (?perf) and
+ *   every long task.
+ * - The same on the sphere view (A dragged on the canvas from its marker round a loop).
  * - Time from navigation to the first drawn figure on loopback.
  * - Lighthouse (performance, accessibility, best practices), mobile and desktop presets.
  * `npm run bench:browser -- --quick` measures the interaction only (no load times, no Lighthouse).
@@ -42,21 +43,55 @@ const take = (page: Page) => page.evaluate(() => {
   return out;
 });
 
+/**
+ * A drag as a mouse makes it: button down on the point, then a move every 1/60 s for `seconds` (trusted
+ * events through CDP, sent at the display's rate without waiting for each to be acknowledged, as a real
+ * pointer does; awaiting Playwright's round trip for every move gave only ~20 moves per second).
+ */
+async function drag(page: Page, from: { x: number; y: number }, at: (s: number) => { x: number; y: number }, seconds: number) {
+  const cdp = await page.context().newCDPSession(page);
+  const mouse = (type: 'mousePressed' | 'mouseMoved' | 'mouseReleased', p: { x: number; y: number }) =>
+    cdp.send('Input.dispatchMouseEvent', { type, x: p.x, y: p.y, button: 'left', buttons: type === 'mouseReleased' ? 0 : 1, clickCount: 1 });
+  await mouse('mouseMoved', from);
+  await mouse('mousePressed', from);
+  const sent: Array<Promise<unknown>> = [];
+  const start = Date.now();
+  for (let k = 1; Date.now() - start < seconds * 1000; k++) {
+    sent.push(mouse('mouseMoved', at((Date.now() - start) / 1000)));
+    const wait = start + (k * 1000) / 60 - Date.now();
+    if (wait > 0) await new Promise((r) => setTimeout(r, wait));
+  }
+  await Promise.all(sent);
+  await mouse('mouseReleased', at(seconds));
+  await cdp.detach();
+}
+
 async function dragCircle(page: Page, seconds: number) {
   const c = (await page.locator('.unit-circle').boundingBox())!;
   const cx = c.x + c.width / 2;
   const cy = c.y + c.height / 2;
   const r = c.width / 2;
-  await page.mouse.move(cx + r, cy);
-  await page.mouse.down();
-  const end = Date.now() + seconds * 1000;
-  let a = 0;
-  while (Date.now() < end) {
-    a += 0.02;
-    await page.mouse.move(cx + r * Math.cos(a), cy - r * Math.sin(a));
-    await page.waitForTimeout(16);
-  }
-  await page.mouse.up();
+  // A starts at 0° and goes once around the circle (past B, through small Ω where the lens shows)
+  await drag(page, { x: cx + r, y: cy }, (t) => {
+    const a = (2 * Math.PI * t) / seconds;
+    return { x: cx + r * Math.cos(a), y: cy - r * Math.sin(a) };
+  }, seconds);
+}
+
+async function dragSphere(page: Page, seconds: number) {
+  const a = (await page.locator('[data-handle3d="A"]').boundingBox())!;
+  const c = (await page.locator('.figure-host canvas').boundingBox())!;
+  const from = { x: a.x + a.width / 2, y: a.y + a.height / 2 };
+  const mid = { x: c.x + c.width / 2, y: c.y + c.height / 2 };
+  // from A's marker round a loop over the front of the sphere, a fifth of the canvas across
+  const rad = Math.min(c.width, c.height) / 5;
+  await drag(page, from, (t) => {
+    const u = Math.min(1, t / 0.5); // first half a second: from A to the loop
+    const ang = (2 * Math.PI * t) / seconds;
+    const lx = mid.x + rad * Math.cos(ang);
+    const ly = mid.y - rad * Math.sin(ang);
+    return { x: from.x + (lx - from.x) * u, y: from.y + (ly - from.y) * u };
+  }, seconds);
 }
 
 async function play(page: Page, seconds: number) {
@@ -87,13 +122,8 @@ const report = (what: string, d: { updates: number[]; long: number[] }) => {
   await page.waitForSelector('.figure-host[data-loaded="sphere"]');
   await page.waitForTimeout(500);
   await take(page);
-  const end = Date.now() + 5000;
-  let k = 0;
-  while (Date.now() < end) {
-    await page.evaluate((i) => { const a = (i * 2 * Math.PI) / 300; (window as unknown as { __app: { store: { set(p: object): void } } }).__app.store.set({ sa: [Math.cos(a), 0.4, Math.sin(a)] }); }, k++);
-    await page.waitForTimeout(16);
-  }
-  report('sphere: move A for 5 s', await take(page));
+  await dragSphere(page, 5);
+  report('sphere: drag A for 5 s', await take(page));
   await play(page, 5);
   report('sphere: play for 5 s', await take(page));
   await page.context().close();

@@ -23,6 +23,7 @@ export interface Plan {
 }
 
 /** Equal-t ticks on the arc, and the great-circle arc itself, for the pair on screen (A and B only). */
+/** The arc sampled for drawing (empty where a view draws it itself, as the circle does) and the equal-t ticks. */
 export interface ArcModel { arc: number[][]; slerpTicks: number[][]; nlerpTicks: number[][] }
 
 /** The rotation view: the quaternion path, the turn it makes, and the three orientations at t. */
@@ -114,11 +115,11 @@ const ARC_N = 129;
 const TICKS = 21;
 
 /** Points of the arc from A to B at n equal steps of t (slerp) and, for ticks, nlerp's points at the same t. */
-function arcModel(A: ReadonlyArray<number>, B: ReadonlyArray<number>, ok: boolean): ArcModel {
+function arcModel(A: ReadonlyArray<number>, B: ReadonlyArray<number>, ok: boolean, arcPoints = ARC_N): ArcModel {
   const n = A.length;
   const make = (count: number) => Array.from({ length: count }, () => new Array<number>(n).fill(0));
-  const out = { arc: make(ARC_N), slerpTicks: make(TICKS), nlerpTicks: make(TICKS) };
   if (!ok) return { arc: [], slerpTicks: [], nlerpTicks: [] };
+  const out = { arc: make(arcPoints), slerpTicks: make(TICKS), nlerpTicks: make(TICKS) };
   out.arc.forEach((p, i) => slerpInto(p, A, B, i / (ARC_N - 1)));
   out.slerpTicks.forEach((p, i) => slerpInto(p, A, B, i / (TICKS - 1)));
   out.nlerpTicks.forEach((p, i) => nlerpInto(p, A, B, i / (TICKS - 1)));
@@ -141,7 +142,8 @@ const poseBuf: RotationPose = { slerp: [1, 0, 0, 0], nlerp: [1, 0, 0, 0], piecew
 /** The derived values in dependency order: each names its inputs and is recomputed only when one changed. */
 const NODES: { [K in ModelKey]: Node<K> } = {
   circle: { inputs: ['a', 'b', 't'], compute: (s) => circleConstruction(s.a * RAD, s.b * RAD, s.t) },
-  circleArc: { inputs: ['a', 'b'], compute: (_, m) => arcModel(m.circle.A, m.circle.B, m.circle.status === 'ok') },
+  // the circle draws its arc as an SVG arc: only the ticks are sampled (the sphere needs the polyline)
+  circleArc: { inputs: ['a', 'b'], compute: (_, m) => arcModel(m.circle.A, m.circle.B, m.circle.status === 'ok', 0) },
   sphere: { inputs: ['sa', 'sb', 't'], compute: (s) => construction(s.sa, s.sb, s.t) },
   sphereArc: { inputs: ['sa', 'sb'], compute: (s, m) => arcModel(s.sa, s.sb, m.sphere.status === 'ok') },
   sphereTrails: {

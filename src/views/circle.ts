@@ -188,13 +188,13 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
     const k = `${fontKey}|${cls}|${(t.textContent ?? '').replace(/\d/g, '0').replace(/[⁰¹²³⁴⁵⁶⁷⁸⁹]/g, '⁰')}`;
     const m = shapes.get(k);
     if (m) return m;
-    const keep = [t.getAttribute('x'), t.getAttribute('y')];
-    t.setAttribute('x', '0');
-    t.setAttribute('y', '0');
+    // read only (the box relative to the text's anchor): measuring every label in a row costs one layout
+    const xs = t.x.baseVal;
+    const ys = t.y.baseVal;
+    const x0 = xs.numberOfItems ? xs.getItem(0).value : 0;
+    const y0 = ys.numberOfItems ? ys.getItem(0).value : 0;
     const b = t.getBBox();
-    if (keep[0] !== null) t.setAttribute('x', keep[0]!);
-    if (keep[1] !== null) t.setAttribute('y', keep[1]!);
-    const out = { w: b.width, h: b.height, dx: b.x, dy: b.y };
+    const out = { w: b.width, h: b.height, dx: b.x - x0, dy: b.y - y0 };
     shapes.set(k, out);
     return out;
   };
@@ -227,6 +227,9 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
       setAttr(handles[1]!, 'aria-label', tr(lang, 'circle.pointB'));
       setText(labels.corrected, tr(lang, 'legend.correctedShort'));
       }
+    // every label's box in one layout, before this render writes anything (a no-op once they are known)
+    for (const n of names) measure(labels[n]);
+    measure(omegaLabel);
     const ok = c.status === 'ok';
     const O: Point2 = [0, 0];
     const pos: Record<Name, readonly number[]> = {
