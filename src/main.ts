@@ -124,12 +124,13 @@ export function startApp(root: HTMLElement): App {
   let disposeLesson: (() => void) | null = null;
   let stopped = false;
   let loading: Promise<void> | null = null;
-  const loadLesson = () => (loading ??= Promise.all([import('./lesson/lesson'), import('./lab/lab')]).then(([m, lab]) => {
+  const loadLesson = () => (loading ??= Promise.all([import('./lesson/lesson'), import('./lab/lab')]).then(async ([m, lab]) => {
     if (stopped) return;
-    const stopLesson = m.mountLesson(lessonHost, store, model, tourHost);
+    const lesson = m.mountLesson(lessonHost, store, model, tourHost);
     const stopLab = lab.mountLab(lessonHost.querySelector('.lesson') ?? lessonHost, store);
-    disposeLesson = () => { stopLab(); stopLesson(); };
-    root.dataset.lesson = 'ready';
+    disposeLesson = () => { stopLab(); lesson.dispose(); };
+    await lesson.typeset;
+    if (!stopped) root.dataset.lesson = 'ready';
   }));
   // when the browser is idle (or after 1.5 s at the latest), so the first screen paints first; at once when a
   // link opens the tour or an exercise, or the reader starts the tour

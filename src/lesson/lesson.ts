@@ -136,7 +136,29 @@ function typesetText(text: string): Node[] {
   return [...span.childNodes];
 }
 
-export function mountLesson(host: HTMLElement, store: Store, model: ModelSource, tourHost?: HTMLElement): () => void {
+/**
+ * Run `jobs` in the browser's idle time, a few per idle period, so that typesetting the lesson's formulas
+ * (KaTeX, tens of milliseconds each on a slow phone) never blocks the page in one long task.
+ */
+function inIdleTime(jobs: Array<() => void>): Promise<void> {
+  if (typeof requestIdleCallback !== 'function') { jobs.forEach((j) => j()); return Promise.resolve(); }
+  return new Promise((done) => {
+    const slice = (deadline: IdleDeadline) => {
+      do jobs.shift()?.(); while (jobs.length && deadline.timeRemaining() > 8);
+      if (jobs.length) requestIdleCallback(slice, { timeout: 500 });
+      else done();
+    };
+    requestIdleCallback(slice, { timeout: 500 });
+  });
+}
+
+export interface LessonMount {
+  dispose(): void;
+  /** Resolves when every formula is typeset (the first build typesets them in idle time). */
+  typeset: Promise<void>;
+}
+
+export function mountLesson(host: HTMLElement, store: Store, model: ModelSource, tourHost?: HTMLElement): LessonMount {
   const article = el('article', { class: 'lesson', 'aria-labelledby': 'lesson-title' });
   host.append(article);
   const progress = createProgress();
@@ -144,8 +166,11 @@ export function mountLesson(host: HTMLElement, store: Store, model: ModelSource,
   let live: Array<[HTMLElement, string]> = [];
   let builtFor: Lang | null = null;
 
+  let typeset: Promise<void> = Promise.resolve();
   const build = (lang: Lang) => {
     const text = LESSONS[lang];
+    // at the first build the formulas are typeset in idle time; a change of language typesets at once
+    const later: Array<() => void> | null = builtFor === null ? [] : null;
     live = [];
     const h = el('h2', { id: 'lesson-title', class: 'lesson-title' }, text.heading);
     const intro = el('p', { class: 'lesson-intro' }, text.intro);
@@ -161,7 +186,9 @@ export function mountLesson(host: HTMLElement, store: Store, model: ModelSource,
           for (const n of entry.slice(1).split(',').map(Number)) {
             const f = el('div', { class: 'formula', 'data-formula': String(n), role: 'group', 'aria-label': `${text.formulaLabel} (${n})` });
             const tex = el('div', { class: 'formula-tex' });
-            tex.innerHTML = formulaHtml(n, lang); // KaTeX output of our own constant TeX, never user text
+            const put = () => { tex.innerHTML = formulaHtml(n, lang); }; // KaTeX output of our own constant TeX, never user text
+            if (later) later.push(put);
+            else put();
             f.append(tex, el('span', { class: 'formula-number' }, `(${n})`));
             const note = text.formulaNotes[n];
             if (note) f.append(el('p', { class: 'formula-note', 'data-formula-note': String(n) }, note));
@@ -206,6 +233,7 @@ export function mountLesson(host: HTMLElement, store: Store, model: ModelSource,
     const lab = article.querySelector(':scope > .lab');
     article.replaceChildren(...parts, ...(lab ? [lab] : []));
     builtFor = lang;
+    if (later) typeset = inIdleTime(later);
   };
 
   let openedEx: string | null = null;
@@ -235,5 +263,5 @@ export function mountLesson(host: HTMLElement, store: Store, model: ModelSource,
   const stopTour = tourHost ? mountTour(tourHost, store, model, LESSONS, exercises) : () => {};
   const stopPrint = mountTeacherPrint(article);
   const unsub = model.subscribe((d, changed) => { if (!(changed.size <= 2 && [...changed].every((k) => k === 'playing' || k === 'speed'))) update(d); }, { drawsInto: article });
-  return () => { off(); unsub(); stopTour(); stopPrint(); exercises.dispose(); article.remove(); };
+  return { typeset, dispose: () => { off(); unsub(); stopTour(); stopPrint(); exercises.dispose(); article.remove(); } };
 }
