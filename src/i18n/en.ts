@@ -15,7 +15,6 @@ export const en = {
   'legend.corrected': 'corrected nlerp: E at t + δ(t) is on the chord, and its normalisation lands on M',
   'legend.correctedShort': 'corrected',
   'legend.piecewise': 'piecewise nlerp: P, nodes ◆ from subdivision',
-  'legend.construction': 'chord AB, E on it, K on ray OM',
 
   'circle.title': 'Fig. 1. Unit circle with A, B, the chord AB, the arc AB and the construction points E, F, M, K, K′, E′',
   'circle.pointA': 'Point A on the circle',
@@ -55,8 +54,6 @@ export const en = {
   'controls.pause': 'Pause',
   'controls.t': 'Interpolation parameter t',
   'controls.speed': 'Playback speed',
-  'controls.corrected': 'corrected nlerp',
-  'controls.subdivision': 'subdivision',
 
   'readout.title': 'Now',
   'readout.omega': 'angle AOB',
@@ -184,7 +181,6 @@ export const en = {
   'lab.y': 'largest angle to slerp (°, log scale)',
   'lab.aria': 'Time per call against the largest error for each method, on log-log axes',
   'lab.method': 'method',
-  'lab.setting': 'setting',
   'lab.ns': 'ns per call (median)',
   'lab.spread': 'middle half of rounds',
   'lab.error': 'largest angle to slerp',
@@ -296,8 +292,6 @@ export const en = {
   'prec.msg.acos': 'In float32 the unit quaternion q = {q} has q·q = {dot}, just above 1. acos({dot}) is not a number, so the textbook formula without a clamp gives no number at all, for any t. Clamping the dot product, or the atan2 angle (Ω = {omega}), avoids it.',
   'prec.msg.tiny': 'Two float32 quaternions {omega} rad apart: their float32 dot product rounds to {dot}, so acos gives Ω = {acosOmega} and sin Ω = {sin}. The textbook weights are then 0/0: {result}. The atan2 angle keeps Ω = {atanOmega}; three.js switches to nlerp below 1.8° and stays within {nlerpErr}° of slerp here.',
   'prec.msg.flip': 'qA = identity and qB = a turn of {turn}° about z: q·r = {dot} < 0. At t = ½ the formula without the sign flip gives a turn of {long}° (the long way round); with the flip (three.js, Eberly, nlerp variants) it gives {short}°, half of the shorter {shorter}° turn.',
-  'prec.table.method': 'method',
-  'prec.table.result': 'result',
   'prec.compute': 'Computing…',
   'prec.nanNote': '{name} in {precision} gives no number for {x} ≤ {value} rad (0/0 in its weights).',
   // issue 14: accessibility — interactive description, audio trace, voicing

@@ -17,7 +17,6 @@ export const uk: Record<MessageKey, string> = {
   'legend.corrected': 'скоригована nlerp: точка хорди при t + δ(t), нормалізована, потрапляє в M',
   'legend.correctedShort': 'скоригована',
   'legend.piecewise': 'кускова nlerp: P, вузли ◆ після розбиття',
-  'legend.construction': 'хорда AB, точка E на ній, K на промені OM',
 
   'circle.title': 'Рис. 1. Одиничне коло з точками A, B, хордою AB, дугою AB і допоміжними точками E, F, M, K, K′, E′',
   'circle.pointA': 'Точка A на колі',
@@ -57,8 +56,6 @@ export const uk: Record<MessageKey, string> = {
   'controls.pause': 'Пауза',
   'controls.t': 'Параметр інтерполяції t',
   'controls.speed': 'Швидкість відтворення',
-  'controls.corrected': 'скоригована nlerp',
-  'controls.subdivision': 'розбиття',
 
   'readout.title': 'Зараз',
   'readout.omega': 'кут AOB',
@@ -186,7 +183,6 @@ export const uk: Record<MessageKey, string> = {
   'lab.y': 'найбільше відхилення від slerp (°, лог. шкала)',
   'lab.aria': 'Час виклику залежно від найбільшої похибки для кожного методу, обидві осі в логарифмічній шкалі',
   'lab.method': 'метод',
-  'lab.setting': 'параметр',
   'lab.ns': 'нс на виклик (медіана)',
   'lab.spread': 'міжквартильний розмах за раундами',
   'lab.error': 'найбільший кут відхилення від slerp',
@@ -298,8 +294,6 @@ export const uk: Record<MessageKey, string> = {
   'prec.msg.acos': 'У float32 одиничний кватерніон q = {q} має q·q = {dot}, трохи більше за 1. arccos({dot}) не є числом, тож формула з підручника без обмеження аргументу не дає числа за жодного t. Обмеження скалярного добутку або кут через atan2 (Ω = {omega}) усувають це.',
   'prec.msg.tiny': 'Два кватерніони float32 на відстані {omega} рад: їхній скалярний добуток у float32 округлюється до {dot}, тож arccos дає Ω = {acosOmega} і sin Ω = {sin}. Ваги з підручника тоді дорівнюють 0/0: {result}. Кут через atan2 зберігає Ω = {atanOmega}; three.js переходить до nlerp при кутах, менших від 1,8°, і тут відхиляється від slerp не більше ніж на {nlerpErr}°.',
   'prec.msg.flip': 'qA — тотожний поворот, qB — поворот на {turn}° навколо осі z: q·r = {dot} < 0. При t = ½ формула без зміни знака дає поворот на {long}° (у довший бік); зі зміною знака (three.js, Еберлі, варіанти nlerp) — на {short}°, половину коротшого повороту на {shorter}°.',
-  'prec.table.method': 'метод',
-  'prec.table.result': 'результат',
   'prec.compute': 'Обчислення…',
   'prec.nanNote': '{name} у {precision} не дає числа при {x} ≤ {value} рад (0/0 у вагах).',
   // issue 14: доступність — інтерактивний опис, звуковий слід, озвучення

@@ -87,8 +87,9 @@ export function mountClassroom(toolbar: HTMLElement, presetHost: HTMLElement, st
   const dList = el('dl', { class: 'shortcut-list' });
   const dClose = el('button', { type: 'button', class: 'btn', 'data-action': 'close-help' });
   const dNote = el('p', { class: 'hint' });
+  const dSound = el('p', { class: 'hint' });
   const dTyping = el('p', { class: 'hint' });
-  dialog.append(dTitle, dList, dNote, dTyping, dClose);
+  dialog.append(dTitle, dList, dNote, dSound, dTyping, dClose);
   document.body.append(dialog);
 
   const openHelp = () => { if (!dialog.open) dialog.showModal(); };
@@ -170,6 +171,7 @@ export function mountClassroom(toolbar: HTMLElement, presetHost: HTMLElement, st
       dList.dataset.lang = L;
     }
     setText(dNote, tr(L, 'keys.note'));
+    setText(dSound, tr(L, 'keys.soundNote'));
     setText(dTyping, tr(L, 'keys.typing'));
     setText(dClose, tr(L, 'keys.closeButton'));
     document.documentElement.classList.toggle('presenting', s.presenting);
