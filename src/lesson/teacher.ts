@@ -29,6 +29,10 @@ export function buildTeacher(text: LessonText, lang: Lang): HTMLElement {
   const sec = el('section', { class: 'lesson-section teacher', id: 'lesson-teacher', 'aria-labelledby': 'lesson-teacher-h' });
   const print = el('button', { type: 'button', class: 'btn', 'data-action': 'print-teacher' }, T.print);
   const answers = el('ol', { class: 'teacher-answers' });
+  // collapsed on screen, so a student scrolling the lesson does not read the answers before trying; open on
+  // paper (lesson.css opens it in print, and mountTeacherPrint opens it for the print)
+  const key = el('details', { class: 'teacher-key', 'data-teacher-key': '' });
+  key.append(el('summary', { 'aria-describedby': 'lesson-teacher-answers-h' }, T.answersShow), answers);
   EXERCISES.forEach((ex) => {
     const item = E.items[ex.id];
     const values = ex.values(lang);
@@ -47,21 +51,33 @@ export function buildTeacher(text: LessonText, lang: Lang): HTMLElement {
     el('h4', {}, T.plan15Title), list('ol', T.plan15),
     el('h4', {}, T.plan45Title), list('ol', T.plan45),
     el('h4', {}, T.misTitle), list('ul', T.misconceptions, teacherValues(lang)),
-    el('h4', {}, T.answersTitle), answers,
+    el('h4', { id: 'lesson-teacher-answers-h' }, T.answersTitle), key,
     el('h4', {}, T.a11yTitle), list('ul', T.a11y), // issue 14
   );
   return sec;
 }
 
-/** Print the teacher's section on its own. */
+/**
+ * Print the teacher's section on its own. The answers print open whichever way the print starts (this
+ * button, or the browser's own Print, which fires beforeprint): the collapsed answer keys are opened for the
+ * print and closed again afterwards, unless the reader had opened them. lesson.css opens them in print too,
+ * for a browser that styles ::details-content.
+ */
 export function mountTeacherPrint(root: HTMLElement): () => void {
-  const done = () => document.documentElement.classList.remove('print-teacher');
+  let opened: HTMLDetailsElement[] = [];
+  const openKeys = () => {
+    for (const d of root.querySelectorAll<HTMLDetailsElement>('details[data-teacher-key]:not([open])')) { d.open = true; opened.push(d); }
+  };
+  const closeKeys = () => { opened.forEach((d) => { d.open = false; }); opened = []; };
+  const done = () => { document.documentElement.classList.remove('print-teacher'); closeKeys(); };
   const offs = [
     on(root, 'click', (e) => {
       if (!(e.target as HTMLElement).closest('[data-action="print-teacher"]')) return;
       document.documentElement.classList.add('print-teacher');
-      window.print(); // the class is removed on afterprint
+      openKeys();
+      window.print(); // the class is removed, and the keys closed, on afterprint
     }),
+    on(window, 'beforeprint', openKeys),
     on(window, 'afterprint', done),
   ];
   return () => { offs.forEach((o) => o()); done(); };

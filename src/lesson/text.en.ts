@@ -457,6 +457,7 @@ export const lessonEn = {
       '“After subdivision the error is in the whole motion’s time.” The paper measures it per piece, in the piece’s own parameter; in the time of the whole motion it is n times smaller.',
     ],
     answersTitle: 'Answers to the exercises',
+    answersShow: 'Show the answers (for the teacher)',
     // issue 14: accessibility, for the teacher
     a11yTitle: 'Accessibility in the classroom',
     a11y: [

@@ -9,6 +9,16 @@ import type { Page } from 'playwright-core';
 import { chromiumAvailable, openPage } from './harness';
 import { browserSuite } from './suite';
 import { PROGRESS_KEY } from '../../src/lesson/progress';
+import { EXERCISES } from '../../src/lesson/exercises';
+import { LESSONS } from '../../src/lesson/lesson';
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+
+function pdftotextAvailable(): boolean {
+  try { execFileSync('pdftotext', ['-v'], { stdio: 'ignore' }); return true; } catch { return false; }
+}
 
 const run = chromiumAvailable();
 const suite = browserSuite(run);
@@ -172,4 +182,75 @@ describe.runIf(run)('exercises', () => {
     expect(errors).toEqual([]);
     await page.context().close();
   });
+
+  for (const lang of ['en', 'uk'] as const) {
+    it(`the answers are collapsed on screen and open on paper (${lang})`, async () => {
+      const { page, errors } = await openPage(suite.browser, `${suite.base}#lang=${lang}`);
+      await lessonReady(page);
+      const T = LESSONS[lang].teacher;
+      const key = page.locator('#lesson-teacher details[data-teacher-key]');
+      const answer = page.locator('[data-answer="halvings"] .teacher-answer');
+      const summary = key.locator('summary');
+      /** Rendered and painted: checkVisibility() also sees a closed <details>' content-visibility: hidden. */
+      const shown = async (l: typeof answer) => (await l.isVisible()) && (await l.evaluate((e) => e.checkVisibility()));
+      // on screen: only the summary shows; a student scrolling the lesson sees no answer
+      expect(await key.evaluate((d) => (d as HTMLDetailsElement).open)).toBe(false);
+      expect(await summary.textContent()).toBe(T.answersShow);
+      await summary.scrollIntoViewIfNeeded();
+      expect(await summary.isVisible()).toBe(true);
+      expect(await shown(answer)).toBe(false);
+      expect(await page.locator('.teacher-answers').evaluate((e) => e.getBoundingClientRect().height)).toBe(0);
+      // print media (no beforeprint: the stylesheet alone opens them), in the teacher's print
+      await page.evaluate(() => document.documentElement.classList.add('print-teacher'));
+      await page.emulateMedia({ media: 'print' });
+      expect(await key.evaluate((d) => (d as HTMLDetailsElement).open)).toBe(false);
+      expect(await shown(answer)).toBe(true);
+      expect(await page.locator('.teacher-answers [data-answer]').evaluateAll((li) => li.filter((e) => e.checkVisibility() && e.getBoundingClientRect().height > 0).length)).toBe(10);
+      expect(await summary.isVisible()).toBe(false);
+      await page.emulateMedia({ media: 'screen' });
+      await page.evaluate(() => document.documentElement.classList.remove('print-teacher'));
+      expect(await shown(answer)).toBe(false);
+      // the teacher's Print button: the answers are open while the page prints, and closed again after
+      await page.evaluate(() => {
+        const w = window as unknown as { print(): void; __printed?: { open: boolean; teacher: boolean } };
+        w.print = () => {
+          w.__printed = { open: (document.querySelector('details[data-teacher-key]') as HTMLDetailsElement).open, teacher: document.documentElement.classList.contains('print-teacher') };
+        };
+      });
+      await page.locator('#lesson-teacher [data-action="print-teacher"]').click();
+      expect(await page.evaluate(() => (window as unknown as { __printed?: unknown }).__printed)).toEqual({ open: true, teacher: true });
+      await page.evaluate(() => window.dispatchEvent(new Event('afterprint')));
+      expect(await key.evaluate((d) => (d as HTMLDetailsElement).open)).toBe(false);
+      // the browser's own Print (beforeprint) opens them too; one the reader opened stays open afterwards
+      await page.evaluate(() => window.dispatchEvent(new Event('beforeprint')));
+      expect(await key.evaluate((d) => (d as HTMLDetailsElement).open)).toBe(true);
+      await page.evaluate(() => window.dispatchEvent(new Event('afterprint')));
+      expect(await key.evaluate((d) => (d as HTMLDetailsElement).open)).toBe(false);
+      await summary.click();
+      expect(await shown(answer)).toBe(true);
+      await page.evaluate(() => { window.dispatchEvent(new Event('beforeprint')); window.dispatchEvent(new Event('afterprint')); });
+      expect(await key.evaluate((d) => (d as HTMLDetailsElement).open)).toBe(true);
+      // and the PDF of the teacher's print has every answer in it
+      await page.locator('#lesson-teacher [data-action="print-teacher"]').click(); // adds print-teacher; print is stubbed
+      await summary.click(); // closed again: the PDF must open it by itself
+      expect(await key.evaluate((d) => (d as HTMLDetailsElement).open)).toBe(false);
+      await page.emulateMedia({ media: null }); // page.pdf prints with the print media unless told otherwise
+      const pdf = await page.pdf({ format: 'A4' });
+      if (pdftotextAvailable()) {
+        const dir = mkdtempSync(join(tmpdir(), 'teacher-'));
+        writeFileSync(join(dir, 't.pdf'), pdf);
+        const text = execFileSync('pdftotext', [join(dir, 't.pdf'), '-']).toString().replace(/\s+/g, ' ');
+        rmSync(dir, { recursive: true, force: true });
+        expect(text).toContain(T.answersTitle);
+        expect(text).not.toContain(T.answersShow);
+        const flat = (x: string) => x.replace(/\s+/g, ' ').trim();
+        for (const ex of EXERCISES) expect(text, ex.id).toContain(flat(LESSONS[lang].exercises.items[ex.id].title));
+        const answers = await page.locator('.teacher-answer').allTextContents();
+        expect(answers).toHaveLength(EXERCISES.length);
+        for (const a of answers) expect(text).toContain(flat(a).slice(0, 20));
+      }
+      expect(errors).toEqual([]);
+      await page.context().close();
+    });
+  }
 });
