@@ -11,6 +11,7 @@ import { circleConstruction } from '../../src/math';
 import { decodeHash } from '../../src/state/schema';
 import { EXERCISES } from '../../src/lesson/exercises';
 import { LESSONS } from '../../src/lesson/lesson';
+import { COLOR_TOKENS, PALETTE } from '../../src/methods/palette';
 import { chromiumAvailable, openPage, serve, SHOTS } from './harness';
 import { browserSuite } from './suite';
 
@@ -257,8 +258,9 @@ describe.runIf(run)('the share dialog', () => {
   });
 });
 
-/** Colours of the printed palette (print.css), as the PDF renders them. */
-const INK = { slerp: [0x00, 0x65, 0xa0], nlerp: [0xc0, 0x4f, 0x00] } as const;
+/** Colours of the printed palette (src/methods/palette.ts's print scheme), as the PDF renders them. */
+const rgb = (hex: string) => [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16));
+const INK = { slerp: rgb(PALETTE.slerp.print), nlerp: rgb(PALETTE.nlerp.print) } as const;
 
 interface PageImage { w: number; h: number; px: Buffer }
 /** Read a binary PPM (pdftoppm's default) into RGB. */
@@ -349,6 +351,24 @@ describe.runIf(run && popplerAvailable())('the printed handout', () => {
       });
     }
   }
+
+  it('paper takes the palette’s print colours from any screen scheme: light, dark, either projector palette', async () => {
+    const { page, errors } = await openPage(suite.browser, suite.base, { colorScheme: 'dark' });
+    const tokens = () => page.evaluate((ks) => Object.fromEntries(ks.map((k) => [k, getComputedStyle(document.documentElement).getPropertyValue(`--c-${k}`).trim()])), COLOR_TOKENS);
+    const want = Object.fromEntries(COLOR_TOKENS.map((k) => [k, PALETTE[k].print]));
+    expect(await tokens()).toEqual(Object.fromEntries(COLOR_TOKENS.map((k) => [k, PALETTE[k].dark]))); // the screen, dark
+    await page.emulateMedia({ media: 'print' });
+    for (const classes of [[], ['presenting'], ['presenting', 'projector-dark']]) {
+      await page.evaluate((c) => { document.documentElement.classList.remove('presenting', 'projector-dark'); document.documentElement.classList.add(...c); }, classes);
+      expect(await tokens(), classes.join(' ') || 'dark system scheme').toEqual(want);
+      expect(await page.evaluate(() => getComputedStyle(document.body).backgroundColor), classes.join(' ')).toBe('rgb(255, 255, 255)');
+    }
+    await page.emulateMedia({ media: 'screen', colorScheme: 'light' });
+    await page.evaluate(() => document.documentElement.classList.remove('presenting', 'projector-dark'));
+    expect(await tokens()).toEqual(Object.fromEntries(COLOR_TOKENS.map((k) => [k, PALETTE[k].light])));
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
 
   it('prints the sphere view from a still of its WebGL canvas', async () => {
     const { page, errors } = await openPage(suite.browser, `${suite.base}#view=sphere&t=0.25`);
