@@ -155,16 +155,58 @@ export function switchView(s: Readonly<State>, v: View): Patch {
   return { view: v, ...alignedPair(s, v) };
 }
 
-/** View v's pair turned to the Ω of the view on screen ({} when it is already there). */
+/**
+ * Two views show the same Ω within this many degrees: below it a switch does not turn the other pair, and a
+ * link's pair needs no pin. It is far above the rounding of a derived pair (roundDerived, ≤ 1e-9°), so a
+ * rounded pair never counts as a different Ω and never makes a switch re-derive the pair the user set.
+ */
+export const ALIGN_DEG = 1e-6;
+
+/**
+ * Derived pairs are written on these grids: 1e-12 for a unit vector's components, 1e-9° for angles: at
+ * most 12 significant digits, and Ω moves by less than 1e-9° (the circle's 1e-9° is 2e-11 of its radius).
+ */
+const UNIT_GRID = 1e12;
+const DEG_GRID = 1e9;
+/** Nearest multiple of 1/grid (k/grid is the double nearest that decimal, so a link writes it short). */
+const onGrid = (x: number, grid: number): number => {
+  const r = Math.round(x * grid) / grid;
+  return r === 0 ? 0 : r;
+};
+/** Degrees wrapped into [0, 360) and put on the 1e-9° grid (360 wraps to 0). */
+const degOnGrid = (x: number): number => {
+  const r = onGrid(x - 360 * Math.floor(x / 360), DEG_GRID);
+  return r >= 360 ? 0 : r;
+};
+
+/**
+ * A pair derived for view v (turned to Ω = w for a switch or a link, not set by the user), rounded to a
+ * precision no figure can show, so a link does not carry 17-digit noise for it: the second point's angle
+ * to 1e-9°, a unit vector's components to 1e-12 (the first point is kept: it is the user's, or the default).
+ * Kept exact near 0° and 180° (within 1e-6°), where rounding could turn a near-opposite pair into an
+ * opposite one, and whenever the rounded pair would be more than 1e-9° away from w.
+ */
+function roundDerived(s: Readonly<State>, v: View, w: number, p: Patch): Patch {
+  if (!(w > ALIGN_DEG && w < OMEGA_MAX - ALIGN_DEG)) return p;
+  let r: Patch;
+  if (v === 'circle' && p.b !== undefined) r = { b: degOnGrid(p.b) };
+  else if (v === 'sphere' && p.sb) r = { sb: p.sb.map((x) => onGrid(x, UNIT_GRID)) as Vec3 };
+  else if (v === 'rotation' && p.qb) r = { qb: [onGrid(p.qb[0], UNIT_GRID), onGrid(p.qb[1], UNIT_GRID), onGrid(p.qb[2], UNIT_GRID), onGrid(p.qb[3], DEG_GRID)] };
+  else return p;
+  return Math.abs(omegaOf({ ...s, ...r }, v) - w) <= 1e-9 ? r : p;
+}
+
+/** View v's pair turned to the Ω of the view on screen ({} when it is already there), rounded (roundDerived). */
 function alignedPair(s: Readonly<State>, v: View): Patch {
   const w = omegaOf(s);
-  if (Math.abs(omegaOf(s, v) - w) < 1e-9) return {};
-  return setOmega(s, w, v);
+  if (Math.abs(omegaOf(s, v) - w) < ALIGN_DEG) return {};
+  return roundDerived(s, v, w, setOmega(s, w, v));
 }
 
 /**
  * The state a link should carry: the pairs of the views not on screen as the reader would see them after
- * switching (turned to the current Ω), so that a link always opens the views its author would see.
+ * switching (turned to the current Ω, and rounded as switchView rounds them), so that a link always opens
+ * the views its author would see.
  */
 export function linkState(s: Readonly<State>): State {
   let out: State = { ...s };
@@ -181,7 +223,7 @@ export const shareLink = (s: Readonly<State>, href?: string): string => linkFor(
  */
 export function pinsFromLink(patch: Partial<State>, state: Readonly<State>): View[] {
   const w = omegaOf(state);
-  return VIEWS.filter((v) => v !== state.view && PAIR_KEYS[v].some((k) => k in patch) && Math.abs(omegaOf(state, v) - w) > 1e-9);
+  return VIEWS.filter((v) => v !== state.view && PAIR_KEYS[v].some((k) => k in patch) && Math.abs(omegaOf(state, v) - w) >= ALIGN_DEG);
 }
 
 /** Back to the defaults, keeping the language, the view, and presentation mode; Ω follows the view on screen. */

@@ -105,11 +105,18 @@ const parts = (v: unknown, n: number): number[] | undefined => {
 const MIN_AXIS = 1e-9;
 
 /**
- * p[0..2] divided by its length n, except that a vector already of unit length (to rounding) is kept as it
- * is: dividing again would move its last digits, so a checked value would not survive a second check.
+ * A vector this close to unit length is kept as written. A derived pair is written with 12 decimals
+ * (intents.ts, roundDerived), so its length is 1 only to about 1e-12; normalising it would bring back the
+ * 17-digit noise the rounding removed. The maths core renormalises what is further than 1e-12 from unit.
+ */
+const UNIT_KEPT = 1e-10;
+
+/**
+ * p[0..2] divided by its length n, except that a vector already of unit length (to UNIT_KEPT) is kept as
+ * it is: dividing again would move its last digits, so a checked value would not survive a second check.
  */
 const unitKept = (p: number[], n: number): Vec3 =>
-  (Math.abs(n - 1) <= 4 * Number.EPSILON ? [p[0]!, p[1]!, p[2]!] : [p[0]! / n, p[1]! / n, p[2]! / n]);
+  (Math.abs(n - 1) <= UNIT_KEPT ? [p[0]!, p[1]!, p[2]!] : [p[0]! / n, p[1]! / n, p[2]! / n]);
 
 /** A unit 3-vector: any finite non-zero vector, normalised. */
 const unit3: Check<Vec3> = (v) => {

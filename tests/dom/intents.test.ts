@@ -219,3 +219,91 @@ describe('time, reset and the paper’s example', () => {
     expect(PRESETS).toEqual([30, 60, 90, 120, 170, 180]);
   });
 });
+
+// Link noise: the pairs switchView and linkState derive for the other views are written to a precision no
+// figure can show (1e-12 for unit-vector components, 1e-9° for angles); the pair the user set stays exact.
+describe('derived pairs in a link', () => {
+  /** Significant digits of a number as a link writes it ("0.30901699437494745" has 17). */
+  const sigDigits = (text: string) => text.replace(/^[+-]/, '').replace(/e.*$/i, '').replace('.', '').replace(/^0+/, '').replace(/0+$/, '').length;
+  const fields = (hash: string) => new URLSearchParams(hash.slice(1));
+  const numbers = (hash: string, name: string) => (fields(hash).get(name) ?? '').split(',').filter((x) => x !== '');
+  const quat = (q: readonly number[]) => quatFromAxisAngle(q.slice(0, 3), q[3]! * RAD);
+  /** Distance between two orientations (q and −q are the same). */
+  const quatGap = (p: readonly number[], q: readonly number[]) => {
+    const a = quat(p); const b = quat(q);
+    return Math.min(Math.hypot(...a.map((x, i) => x - b[i]!)), Math.hypot(...a.map((x, i) => x + b[i]!)));
+  };
+  /** Distance between two points of the circle given by their angles in degrees. */
+  const circleGap = (x: number, y: number) => Math.hypot(Math.cos(x * RAD) - Math.cos(y * RAD), Math.sin(x * RAD) - Math.sin(y * RAD));
+  const PAIR = { circle: ['a', 'b'], sphere: ['sa', 'sb'], rotation: ['qa', 'qb'] } as const;
+  const URL = { a: 'a', b: 'b', sa: 'sa', sb: 'sb', qa: 'qa', qb: 'qb' } as const;
+
+  it('the reported case: sphere, drag, back to the circle, copy the link', () => {
+    // the reader opens the app, presses the sphere tab and drags B (a value of full precision, as a drag gives)
+    let s = at({});
+    s = apply(s, switchView(s, 'sphere'));
+    const dragged = turnInPlane(s.sa, [0.3, -0.5, 0.81], 47.3 * RAD) as [number, number, number];
+    s = apply(s, { sb: dragged });
+    const user = { sa: s.sa, sb: s.sb };
+    const w = omegaOf(s);
+    // the exact derivations, for the figure each view should show
+    const exactB = setOmega(s, w, 'circle').b!;
+    const exactQb = setOmega(s, w, 'rotation').qb!;
+    s = apply(s, switchView(s, 'circle'));
+    const hash = encodeHash(linkState(s));
+    // the derived pairs: b (the circle's, derived by the switch) and qb (the rotation's, derived for the link)
+    for (const name of ['b', 'qb']) for (const x of numbers(hash, name)) expect(sigDigits(x), `${name}=${x} in ${hash}`).toBeLessThanOrEqual(12);
+    // the user's own pair is exact: the shortest text of each double, read back to the same double
+    const opened = at(decodeHash(hash).patch);
+    expect(opened.sa).toEqual(user.sa);
+    expect(opened.sb).toEqual(user.sb);
+    expect(numbers(hash, 'sb').map(Number)).toEqual(user.sb);
+    // reopening the link gives the same figure within 1e-9, in every view, and pins no view
+    expect(circleGap(opened.b, exactB)).toBeLessThan(1e-9);
+    expect(quatGap(opened.qb, exactQb)).toBeLessThan(1e-9);
+    expect(pinsFromLink(decodeHash(hash).patch, opened)).toEqual([]);
+    for (const v of ['sphere', 'rotation'] as const) expect(Math.abs(omegaOf(opened, v) - w)).toBeLessThan(1e-9);
+    // switching back shows the dragged B exactly: it was never re-derived from the rounded circle pair
+    const back = apply(s, switchView(s, 'sphere'));
+    expect(back.sb).toEqual(user.sb);
+    expect(back.sa).toEqual(user.sa);
+    // and the reopened link, shared again, is the same link
+    expect(encodeHash(linkState(opened))).toBe(hash);
+  });
+
+  it('for any user pair on any view and any switch: derived pairs are short, the user pair exact, the figure the same (property)', () => {
+    const d = (min: number, max: number) => fc.double({ min, max, noNaN: true, noDefaultInfinity: true });
+    const v3 = fc.tuple(d(-1, 1), d(-1, 1), d(-1, 1)).filter((v) => Math.hypot(...v) > 1e-3);
+    const views = fc.constantFrom('circle', 'sphere', 'rotation' as const);
+    fc.assert(fc.property(views, views, views, d(0, 359.9), d(0.01, 179.9), v3, v3, d(0.01, 179.9), v3, d(-300, 300), d(0.01, 179.9),
+      (from, to, then, a, wc, sa, sdir, ws, axis, qaAngle, wr) => {
+        fc.pre(from !== to);
+        // the user sets the pair of the view on screen: by hand (drag, typed values)
+        let s = at({ view: from });
+        if (from === 'circle') s = apply(s, { a, b: a + wc });
+        if (from === 'sphere') s = apply(s, { sa: sa as [number, number, number] }), s = apply(s, { sb: turnInPlane(s.sa, sdir, ws * RAD) as [number, number, number] });
+        if (from === 'rotation') s = apply(s, { qa: [...(axis as [number, number, number]), qaAngle] }), s = apply(s, setOmega(s, wr));
+        const w = omegaOf(s);
+        fc.pre(w > 0.01 && w < 179.9);
+        const user = PAIR[from].map((k) => s[k]);
+        const exact = Object.fromEntries((['circle', 'sphere', 'rotation'] as const).filter((v) => v !== from).map((v) => [v, setOmega(s, w, v)]));
+        s = apply(s, switchView(s, to));
+        if (then !== to && then !== from) s = apply(s, switchView(s, then)); // a second switch, to the third view
+        const hash = encodeHash(linkState(s));
+        const opened = at(decodeHash(hash).patch);
+        // the user's pair exactly as set, written in its shortest round-trip form
+        PAIR[from].forEach((k, i) => expect(opened[k], `${k} in ${hash}`).toEqual(user[i]));
+        for (const v of ['circle', 'sphere', 'rotation'] as const) {
+          if (v === from) continue;
+          const k = PAIR[v][1];
+          for (const x of numbers(hash, URL[k])) expect(sigDigits(x), `${k}=${x} in ${hash}`).toBeLessThanOrEqual(12);
+          const want = exact[v] as Partial<State>;
+          if (v === 'circle') expect(circleGap(opened.b, want.b!)).toBeLessThan(1e-9);
+          if (v === 'sphere') expect(Math.hypot(...opened.sb.map((x, i) => x - want.sb![i]!))).toBeLessThan(1e-9);
+          if (v === 'rotation') expect(quatGap(opened.qb, want.qb!)).toBeLessThan(1e-9);
+          expect(Math.abs(omegaOf(opened, v) - w)).toBeLessThan(1e-9);
+        }
+        expect(pinsFromLink(decodeHash(hash).patch, opened)).toEqual([]);
+      }), { numRuns: 300 });
+  });
+});
