@@ -142,6 +142,46 @@ describe.runIf(run)('one Ω across the views', () => {
     await page.context().close();
   });
 
+  it('the link after Sphere, moving B, back to Circle: no 17-digit noise for the derived pairs, the moved B exact, reopened the same', async () => {
+    const { page, errors } = await openPage(suite.browser, suite.base);
+    await page.click('#tab-sphere');
+    await page.waitForSelector('.figure-host[data-loaded="sphere"]');
+    await page.focus('[data-handle3d="B"]');
+    for (let i = 0; i < 3; i++) await page.keyboard.press('ArrowUp'); // B moved by the reader, 3° of latitude
+    await page.keyboard.press('ArrowLeft');
+    await settle(page);
+    const moved = (await state(page)) as { sa: number[]; sb: number[] };
+    await page.click('#tab-circle');
+    await settle(page);
+    await page.waitForFunction(() => location.hash.includes('sb='));
+    const hash = await page.evaluate(() => location.hash);
+    const field = (name: string) => (new URLSearchParams(hash.slice(1)).get(name) ?? '').split(',').filter((x) => x !== '');
+    const sig = (x: string) => x.replace(/^-/, '').replace('.', '').replace(/^0+/, '').replace(/0+$/, '').length;
+    for (const name of ['b', 'qb']) for (const x of field(name)) expect(sig(x), `${name}=${x} in ${hash}`).toBeLessThanOrEqual(12);
+    expect(field('sb').map(Number)).toEqual(moved.sb); // the reader's B, every digit
+    const before = (await state(page)) as Record<string, number[] | number>;
+    const { page: p2, errors: e2 } = await openPage(suite.browser, `${suite.base}${hash}`);
+    const after = (await state(p2)) as Record<string, number[] | number>;
+    for (const k of ['a', 'b', 'sa', 'sb', 'qa']) expect(after[k], k).toEqual(before[k]); // the same state, so the same figure
+    // the rotation view, where the author's page derives its pair on the switch and the link carried it
+    for (const p of [page, p2]) {
+      await p.click('#tab-rotation');
+      await p.waitForSelector('.figure-host[data-loaded="rotation"]');
+      await settle(p);
+    }
+    expect(((await state(p2)) as { qb: number[] }).qb).toEqual(((await state(page)) as { qb: number[] }).qb);
+    expect(((await state(p2)) as { qb: number[] }).qb.map(String)).toEqual(field('qb'));
+    expect(await readout(p2, 'omega')).toBe(await readout(page, 'omega'));
+    await p2.click('#tab-sphere');
+    await p2.waitForSelector('.figure-host[data-loaded="sphere"]');
+    await settle(p2);
+    expect(((await state(p2)) as { sb: number[] }).sb).toEqual(moved.sb);
+    expect(errors).toEqual([]);
+    expect(e2).toEqual([]);
+    await page.context().close();
+    await p2.context().close();
+  });
+
   it('in the rotation view a preset or key 2 sets the turn and stays there; the Ω field acts on it too', async () => {
     const { page, errors } = await openPage(suite.browser, `${suite.base}#view=rotation`);
     await page.waitForSelector('.figure-host[data-loaded="rotation"]');
