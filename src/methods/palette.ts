@@ -28,11 +28,10 @@ export const FORCED: Record<ColorToken, string> = {
   slerp: 'LinkText', nlerp: 'CanvasText', corrected: 'CanvasText', piecewise: 'CanvasText', cpiecewise: 'CanvasText',
   tcorr: 'CanvasText', eberly: 'CanvasText', ink: 'CanvasText', muted: 'CanvasText', grid: 'GrayText',
 };
-/**
- * 'present' is the bright-room projector palette, 'presentDark' the dark-room one (issue 10); 'print' is
- * the one @media print uses (src/embed/print.css keeps no colours of its own).
- */
-export type Scheme = 'light' | 'dark' | 'present' | 'presentDark' | 'print';
+/** The screen's schemes: 'present' is the bright-room projector palette, 'presentDark' the dark-room one (issue 10). */
+export type Scheme = 'light' | 'dark' | 'present' | 'presentDark';
+/** PALETTE's columns: the screen's schemes and 'print', the one @media print uses (src/embed/print.css keeps no colours of its own). */
+export type PaletteScheme = Scheme | 'print';
 export const COLOR_TOKENS = Object.keys(PALETTE) as ColorToken[];
 
 /** The CSS value of a token (a custom property, so the scheme in force applies). */
@@ -43,7 +42,7 @@ export const hexOf = (token: ColorToken, scheme: Scheme = 'light'): number => pa
 
 /** The stylesheet text that defines every token for the screen's schemes, for print, and for forced colours. */
 export function paletteCss(): string {
-  const block = (scheme: Scheme) => COLOR_TOKENS.map((k) => `--c-${k}: ${PALETTE[k][scheme]};`).join(' ');
+  const block = (scheme: PaletteScheme) => COLOR_TOKENS.map((k) => `--c-${k}: ${PALETTE[k][scheme]};`).join(' ');
   const forced = COLOR_TOKENS.map((k) => `--c-${k}: ${FORCED[k]};`).join(' ');
   // print, then forced colours, with selectors as specific as the dark and presentation rules, so each wins
   // over all before it: paper is light even from a dark screen or the dark-room projector

@@ -49,6 +49,7 @@ const DYNAMIC: Array<{ file: string; template: string; prefix: string; keys: str
   { file: 'src/views/slides.ts', template: '`export.title.${kind}`', prefix: 'export.title.', keys: SLIDES.map((k) => `export.title.${k}`) },
   { file: 'src/views/slides.ts', template: '`csv.units.${kind}`', prefix: 'csv.units.', keys: CSV.map((k) => `csv.units.${k}`) },
   { file: 'src/views/steps.ts', template: '`step.caption${step}`', prefix: 'step.caption', keys: STEPS.map((k) => `step.caption${k}`) },
+  { file: 'src/views/steps.ts', template: '`step.sphereCaption${step}`', prefix: 'step.sphereCaption', keys: STEPS.map((k) => `step.sphereCaption${k}`) },
   { file: 'src/views/plotViews.ts', template: "`export.${k as 'svg' | 'png' | 'csv'}`", prefix: 'export.', keys: PLOT_EXPORTS.map((k) => `export.${k}`) },
   { file: 'src/views/plotViews.ts', template: '`measure.${k}`', prefix: 'measure.', keys: MEASURES.map((k) => `measure.${k}`) },
   { file: 'src/a11y/describe.ts', template: '`measure.${m}`', prefix: 'measure.', keys: MEASURES.map((k) => `measure.${k}`) },
@@ -105,7 +106,7 @@ describe('message keys', () => {
       expect(extra, `keys under ${d.prefix} that no code produces`).toEqual([]);
     }
     // the prefixes no static key shares: exactly the template's keys
-    for (const prefix of ['export.title.', 'csv.units.', 'step.caption', 'measure.', 'error.y.', 'prec.preset.', 'embed.figure.', 'a11y.n.', 'a11y.live.pieces.', 'count.', 'family.']) {
+    for (const prefix of ['export.title.', 'csv.units.', 'step.caption', 'step.sphereCaption', 'measure.', 'error.y.', 'prec.preset.', 'embed.figure.', 'a11y.n.', 'a11y.live.pieces.', 'count.', 'family.']) {
       const want = [...new Set(DYNAMIC.filter((d) => d.prefix === prefix).flatMap((d) => d.keys))].sort();
       expect(enKeys.filter((k) => k.startsWith(prefix)).sort(), prefix).toEqual(want);
     }
