@@ -111,9 +111,10 @@ export function startApp(root: HTMLElement): App {
     mountDeltaPlot(colPlots, model),
     mountErrorPlot(colPlots, store, model),
     mountReadouts(colPanel, model),
-    // issue 14: the skip link, the live sentence, Describe and listen (after the readouts in the Tab order)
-    (a11y = mountA11y({ root, panel: colPanel, figure: () => document.getElementById('figure-panel') }, store, model)).dispose,
     mountSubdivision(colPanel, store, model, notices),
+    // issue 14: the skip link, the live sentence, Describe and listen (last in the panel, after the
+    // subdivision: at 1280×720 the readouts and the whole subdivision panel stay on screen)
+    (a11y = mountA11y({ root, panel: colPanel, figure: () => document.getElementById('figure-panel') }, store, model)).dispose,
     mountShare(header.querySelector('.tools')!, store, notices),
     mountPrint(root, store),
     store.subscribe((s, changed) => { if (changed.has('lang')) nameRegions(s.lang); }),

@@ -55,7 +55,7 @@ type AudioCtor = typeof AudioContext;
 export interface A11yHosts {
   /** The page root: the skip link goes first in it. */
   root: HTMLElement;
-  /** Where the Describe and listen panel goes (after the readouts). */
+  /** Where the Describe and listen panel goes (appended: last in the right-hand panel). */
   panel: HTMLElement;
   /** The element the skip link moves focus to. */
   figure: () => HTMLElement | null;

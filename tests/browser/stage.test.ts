@@ -134,6 +134,46 @@ describe.runIf(run)('the classroom stage', () => {
           expect(res.scroll, what).toBeLessThanOrEqual(0);
           expect(res.bad, what).toEqual([]);
           if ((w === 1280 || w === 1920) && !present) expect(res.r, what).toBeGreaterThanOrEqual(0.3 * res.vh);
+          // the right-hand panel: nothing in it scrolls sideways; at 1280×720 and 1366×768 the readouts and the
+          // whole subdivision panel are on screen without scrolling the panel (and in English all of it is)
+          const panel = await page.evaluate(() => {
+            const p = document.querySelector<HTMLElement>('.col-panel')!;
+            const top = p.getBoundingClientRect().top;
+            const wide = [p, ...p.querySelectorAll<HTMLElement>(':scope > section, .sub-table, .readout-list')].filter((e) => e.scrollWidth > e.clientWidth + 1).map((e) => e.className);
+            const below = [...p.querySelectorAll<HTMLElement>(':scope > section')].filter((e) => e.offsetParent !== null && e.getBoundingClientRect().bottom > top + p.clientHeight + 1).map((e) => e.className);
+            return { wide, below, inner: p.scrollHeight - p.clientHeight };
+          });
+          expect(panel.wide, what).toEqual([]);
+          if ((w === 1280 || w === 1366) && !present) {
+            expect(panel.below.filter((c) => c !== 'a11y-tools'), what).toEqual([]);
+            if (lang === 'en' || w === 1366) expect(panel.inner, what).toBeLessThanOrEqual(1);
+          }
+          // the step bar, at every step (the captions differ in length): ◀ and ▶ on one row, side by side;
+          // "step k of n" and the caption clear of them and of each other, inside the figure's column, and
+          // the caption never squeezed into a sliver; the bar clear of the figure and the typed values
+          for (let k = 1; k <= 8; k++) {
+            await setState(page, { step: k });
+            const bar = await page.evaluate(() => {
+              const b = (sel: string) => { const r = document.querySelector(sel)!.getBoundingClientRect(); return { x: r.x, y: r.y, w: r.width, h: r.height, name: sel }; };
+              return {
+                prev: b('[data-action="step-prev"]'), next: b('[data-action="step-next"]'), count: b('[data-step-count]'), cap: b('[data-step-caption]'),
+                bar: b('.steps'), col: b('.col-figure'), host: b('.col-figure > .figure-host'), typed: b('.col-figure > .typed-values'), vw: document.documentElement.clientWidth,
+              };
+            });
+            const at = `${what} step ${k}`;
+            const mid = (r: Rect) => r.y + r.h / 2;
+            expect(Math.abs(mid(bar.prev) - mid(bar.next)), `${at}: ◀ and ▶ on one row`).toBeLessThan(1);
+            expect(bar.prev.x + bar.prev.w, `${at}: ◀ left of ▶`).toBeLessThanOrEqual(bar.next.x + 0.5);
+            for (const [a, c] of [[bar.prev, bar.count], [bar.next, bar.count], [bar.prev, bar.cap], [bar.next, bar.cap], [bar.count, bar.cap]] as const) {
+              expect(overlap(a, c), `${at}: ${a.name} clear of ${c.name}`).toBe(false);
+            }
+            for (const e of [bar.prev, bar.next, bar.count, bar.cap]) {
+              expect(e.x >= bar.col.x - 0.5 && e.x + e.w <= Math.min(bar.col.x + bar.col.w, bar.vw) + 0.5, `${at}: ${e.name} inside the figure's column`).toBe(true);
+            }
+            expect(bar.cap.w, `${at}: caption width`).toBeGreaterThanOrEqual(120);
+            expect(overlap(bar.bar, bar.host), `${at}: the bar clear of the figure`).toBe(false);
+            expect(overlap(bar.bar, bar.typed), `${at}: the bar clear of the typed values`).toBe(false);
+          }
           expect(errors).toEqual([]);
           await page.context().close();
         }
