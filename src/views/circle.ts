@@ -26,6 +26,16 @@ const MAX_NODE_MARKERS = 512;
 /** Below this many pixels the construction is too small to read: the lens takes over. */
 export const LENS_TRIGGER_PX = 12;
 
+/**
+ * The lens's side in a W×H figure: 0.42 of the shorter side, 150–300 px; in a small figure (an embed
+ * from 320×240) the floor drops with the figure's area, so the lens covers at most a third of it
+ * (down to 120 px, where F, M, K, E and the factor still read apart), and it always fits the figure.
+ */
+export function lensSide(W: number, H: number): number {
+  const floor = Math.min(150, Math.max(120, Math.sqrt(W * H / 3)));
+  return Math.round(Math.max(0, Math.min(Math.max(0.42 * Math.min(W, H), floor), 300, Math.min(W, H) - 8)));
+}
+
 type Name = 'O' | 'A' | 'B' | 'E' | "E'" | 'K' | "K'" | 'F' | 'M' | 'P' | 'corrected';
 const LABEL_TEXT: Record<Name, string> = {
   O: 'O', A: 'A', B: 'B', E: 'E', "E'": 'E′', K: 'K', "K'": 'K′', F: 'F', M: 'M', P: 'P', corrected: '',
@@ -450,8 +460,10 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
     }
     show(gLens, want);
     if (!want || !loc) { setAttr(lensFrame, 'data-zoom', ''); return null; }
-    const side = Math.round(Math.min(Math.max(0.42 * Math.min(W, H), 150), 300));
-    const inner = side * 0.7;
+    const side = lensSide(W, H);
+    // the near points spread over (inner/10, inner]: at least 101 px inside, so even a small lens shows them
+    // more than 10 px apart
+    const inner = Math.max(side * 0.7, Math.min(101, side - 30));
     // each axis by the power of ten that spreads the near points over the lens; across the arc only the
     // chord's points count (points on the arc are off it by their offset squared), else the lens is isotropic
     const ext = (i: 0 | 1, only?: ReadonlySet<LensName>) => {
@@ -523,13 +535,17 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
     // factor and orientation texts along the lens's top and bottom edges
     setText(lensZoom, zx === zy ? factor(zx) : `↔ ${factor(zx)}  ↕ ${factor(zy)}`);
     setAttr(lensZoom, 'aria-label', zx === zy ? factor(zx) : tr(s.lang, 'lens.zoom2', { along: factor(zx), across: factor(zy) }));
+    // in a small lens a long factor text ("↔ ×1000  ↕ ×100") is narrowed to the lens's width, never cut
+    if (lensZoom.hasAttribute('textLength')) { lensZoom.removeAttribute('textLength'); lensZoom.removeAttribute('lengthAdjust'); }
     const zm = measure(lensZoom);
-    putText(lensZoom, { x: lx + 8, y: ly + 6, w: zm.w, h: zm.h });
+    const zw = Math.min(zm.w, side - 16);
+    if (zw < zm.w) { lensZoom.setAttribute('textLength', px(zw)); lensZoom.setAttribute('lengthAdjust', 'spacingAndGlyphs'); }
+    putText(lensZoom, { x: lx + 8, y: ly + 6, w: zw, h: zm.h });
     const ends = lensEnds.map((t) => measure(t));
     putText(lensEnds[0]!, { x: lx + 8, y: ly + side - 6 - ends[0]!.h, w: ends[0]!.w, h: ends[0]!.h });
     putText(lensEnds[1]!, { x: lx + side - 8 - ends[1]!.w, y: ly + side - 6 - ends[1]!.h, w: ends[1]!.w, h: ends[1]!.h });
     const lensObst: Box[] = [
-      { x: lx + 8, y: ly + 6, w: zm.w, h: zm.h },
+      { x: lx + 8, y: ly + 6, w: zw, h: zm.h },
       { x: lx + 8, y: ly + side - 6 - ends[0]!.h, w: ends[0]!.w, h: ends[0]!.h },
       { x: lx + side - 8 - ends[1]!.w, y: ly + side - 6 - ends[1]!.h, w: ends[1]!.w, h: ends[1]!.h },
     ];

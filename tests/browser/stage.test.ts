@@ -214,6 +214,46 @@ describe.runIf(run)('the classroom stage', () => {
     }
   });
 
+  it('the lens in a small embed (320×240): at most 35 % of the figure, its points over 10 px apart, its factor inside it and readable', async () => {
+    // Ω = 2° (the link in the brief), and the states nearest the lens's limits: Ω = 30° near t = 0 (the
+    // widest factor text) and t = 0.1 at Ω = 30° and 0.01° (the near points' spread close to a tenth of the lens)
+    for (const hash of ['a=0&b=2', 'a=0&b=2&t=0.05', 'a=0&b=30&t=0.025', 'a=0&b=30&t=0.1', 'a=0&b=0.01&t=0.1', 'a=0&b=1e-6&t=0.3']) {
+      const { page, errors } = await openPage(suite.browser, `${suite.base}#embed=circle&${hash}`, { width: 320, height: 240 });
+      const m = await page.evaluate(() => {
+        const f = document.querySelector<SVGRectElement>('[data-lens]')!;
+        const lr = f.getBoundingClientRect();
+        const fig = document.querySelector('.circle-svg')!.getBoundingClientRect();
+        const pts = [...document.querySelectorAll<SVGElement>('[data-lens-point]')].filter((e) => getComputedStyle(e).visibility !== 'hidden').map((e) => {
+          const r = e.getBoundingClientRect();
+          return { n: e.dataset.lensPoint!, x: r.x + r.width / 2, y: r.y + r.height / 2 };
+        });
+        const z = document.querySelector<SVGTextElement>('[data-lens-zoom]')!;
+        const zr = z.getBoundingClientRect();
+        return {
+          shown: getComputedStyle(f).visibility !== 'hidden', zoom: Number(f.dataset.zoom), frac: (lr.width * lr.height) / (fig.width * fig.height),
+          lens: { x: lr.x, y: lr.y, w: lr.width, h: lr.height }, fig: { x: fig.x, y: fig.y, w: fig.width, h: fig.height }, pts,
+          text: { x: zr.x, y: zr.y, w: zr.width, h: zr.height }, fs: parseFloat(getComputedStyle(z).fontSize), squeeze: z.textLength.baseVal.value > 0 ? z.textLength.baseVal.value / z.getComputedTextLength() : 1,
+        };
+      });
+      expect(m.shown, hash).toBe(true);
+      expect(m.zoom, hash).toBeGreaterThanOrEqual(10);
+      expect(m.frac, hash).toBeLessThanOrEqual(0.35);
+      const inside = (a: { x: number; y: number; w: number; h: number }, b: typeof a) => a.x >= b.x - 0.5 && a.y >= b.y - 0.5 && a.x + a.w <= b.x + b.w + 0.5 && a.y + a.h <= b.y + b.h + 0.5;
+      expect(inside(m.lens, m.fig), `${hash}: lens inside the figure`).toBe(true);
+      expect(inside(m.text, m.lens), `${hash}: factor text inside the lens`).toBe(true);
+      expect(m.fs, hash).toBeGreaterThanOrEqual(12);
+      expect(m.squeeze, `${hash}: the factor text narrowed by at most 15 %`).toBeGreaterThanOrEqual(0.85);
+      const inLens = m.pts.filter((p) => p.x > m.lens.x && p.x < m.lens.x + m.lens.w && p.y > m.lens.y && p.y < m.lens.y + m.lens.h);
+      expect(inLens.map((p) => p.n).sort(), hash).toEqual(['E', 'F', 'K', 'M']);
+      for (const [i, p] of inLens.entries()) {
+        for (const q of inLens.slice(i + 1)) expect(Math.hypot(p.x - q.x, p.y - q.y), `${hash}: ${p.n}–${q.n}`).toBeGreaterThan(10);
+      }
+      if (hash === 'a=0&b=2') await page.screenshot({ path: `${SHOTS}/stage-lens-embed-320x240.png` });
+      expect(errors).toEqual([]);
+      await page.context().close();
+    }
+  });
+
   it('the construction step by step: step=2 draws fewer points, the buttons and keys step, the link follows', async () => {
     const { page, errors } = await openPage(suite.browser, `${suite.base}#a=0&b=120&t=0.25&step=2`);
     const points = () => page.evaluate(() => [...document.querySelectorAll('.circle-svg [data-point]')].filter((e) => getComputedStyle(e).visibility !== 'hidden').map((e) => (e as HTMLElement).dataset.point).sort());
