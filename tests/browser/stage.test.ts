@@ -128,6 +128,13 @@ describe.runIf(run)('the classroom stage', () => {
               // text cut off by its own box (a clipped button, an ellipsis)
               if ((cs.overflowX === 'hidden' || cs.overflowX === 'clip' || cs.textOverflow === 'ellipsis') && e.scrollWidth > e.clientWidth + 1 && e.textContent!.trim() !== '' && !e.querySelector('svg, canvas')) bad.push(`${e.tagName}.${e.className} clips its text`);
             }
+            // the header's titles (the tagline included) stay clear of its tools
+            const tl = document.querySelector('.titles')!;
+            const tools = [...document.querySelectorAll('.top .tools > *')].map((t) => t.getBoundingClientRect()).filter((t) => t.width > 0);
+            for (const e of [tl, ...tl.children]) {
+              const r = e.getBoundingClientRect();
+              for (const t of tools) if (r.width > 0 && Math.min(r.right, t.right) - Math.max(r.left, t.left) > 0.5 && Math.min(r.bottom, t.bottom) - Math.max(r.top, t.top) > 0.5) bad.push(`${e.className} runs under the header's tools`);
+            }
             const c = document.querySelector('.unit-circle')!.getBoundingClientRect();
             return { scroll: document.documentElement.scrollWidth - vw, bad, r: c.width / 2, vh: innerHeight };
           });
