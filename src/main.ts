@@ -33,6 +33,19 @@ import { mountA11y, type A11y } from './a11y';
 
 export interface App { store: Store; model: ModelSource; dispose(): void; debug: ReturnType<typeof mountViewTabs>['debug']; a11y?: A11y }
 
+/**
+ * The stage takes the screen's height less the header's: the header's real height (a Ukrainian tagline or a
+ * projector's larger type can wrap it onto a second row) goes into --header-now for the stage to subtract.
+ */
+function measureHeader(header: HTMLElement): () => void {
+  if (typeof ResizeObserver !== 'function') return () => {};
+  const ro = new ResizeObserver(() => {
+    document.documentElement.style.setProperty('--header-now', `${Math.ceil(header.getBoundingClientRect().height)}px`);
+  });
+  ro.observe(header);
+  return () => { ro.disconnect(); document.documentElement.style.removeProperty('--header-now'); };
+}
+
 export function startApp(root: HTMLElement): App {
   installPalette();
   const { patch, rejected } = decodeHash(location.hash);
@@ -118,6 +131,7 @@ export function startApp(root: HTMLElement): App {
     mountShare(header.querySelector('.tools')!, store, notices),
     mountPrint(root, store),
     store.subscribe((s, changed) => { if (changed.has('lang')) nameRegions(s.lang); }),
+    measureHeader(header),
   ];
   root.dataset.ready = 'true';
   requestAnimationFrame(() => performance.mark('figure-drawn'));
