@@ -10,16 +10,20 @@ const RAD = Math.PI / 180;
 
 export interface XY { x: number; y: number }
 
-/** How far (in δ) a chord between two samples may stray from the curve before the interval is split. */
-const DELTA_FLATNESS = 2e-5;
+/**
+ * How far (in δ) a chord between two samples may stray from the curve before the interval is split:
+ * 1e-4 is 0.04 px on the plot's 480 × 300 drawing (0.16 px on a slide exported at 4×), with 67 points for
+ * small Ω and 245 at Ω = 179.9° (2e-5 gave 203–611 points, each one more number to format and parse per frame).
+ */
+const DELTA_FLATNESS = 1e-4;
 const MAX_REFINE_DEPTH = 14;
 
 /**
- * δ(t) for t on [0, 1]: `steps` even intervals, each split further where the curve bends (the chord's
+ * δ(t) for t on [0, 1]: `steps` even intervals (t = ½, the inflection, is always a sample), each split further where the curve bends (the chord's
  * midpoint more than DELTA_FLATNESS from the curve), so the near-vertical rise at t → 0 for Ω → 180°
  * is followed as closely as the flat middle; plus the exact t* where the maximum sits.
  */
-export function deltaCurve(omegaDeg: number, steps = 200): XY[] {
+export function deltaCurve(omegaDeg: number, steps = 64): XY[] {
   const w = omegaDeg * RAD;
   const pts: XY[] = [{ x: 0, y: delta(0, w) }];
   const refine = (t0: number, y0: number, t1: number, y1: number, depth: number): void => {

@@ -62,7 +62,10 @@ export function createDeltaPlot(svg: SVGSVGElement): DeltaPlot {
 
   return {
     update(d) {
-      const top = Math.max(familyMax(d.family), d.epsilon) * 1.12 || 0.1;
+      // Beyond the family's largest curve (Ω past 170°) the range grows in steps of 0.025: redrawing the
+      // axes and the family costs milliseconds, and a drag there would otherwise redraw them every frame.
+      const fm = familyMax(d.family);
+      const top = (d.epsilon > fm ? fm + Math.ceil((d.epsilon - fm) / 0.025) * 0.025 : fm) * 1.12 || 0.1;
       if (top !== lastDomain) {
         y.domain([-top, top]);
         lastDomain = top;

@@ -11,7 +11,7 @@ import { projectToCircle, type Point2 } from '../math';
 import type { Changed, Model } from '../state/derive';
 import type { ModelSource } from '../state/model';
 import { revealed, type StagePart } from '../state/stage';
-import type { State } from '../state/schema';
+import type { Lang, State } from '../state/schema';
 import type { Store } from '../state/store';
 import { angleText, degs, omegaText, pow10, fmt, tr } from '../i18n';
 import { clientToSvg, el, moveCircle, moveLine, moveText, on, px, setAttr, setText, svgEl } from '../ui/dom';
@@ -231,6 +231,7 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
     const c = d.circle;
     const lang = s.lang;
     const step = s.step;
+    if (changed?.has('lang')) warmUp(lang);
     if (!changed || changed.has('lang')) {
       setText(title, tr(lang, 'circle.title'));
       setAttr(handles[0]!, 'aria-label', tr(lang, 'circle.pointA'));
@@ -424,6 +425,24 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
   }
   const soft = new Float64Array(17 * 6);
 
+  /**
+   * Measure, once per font size and language, the shapes a drag runs into: the Ω readout with one, two and
+   * three digits before the decimal mark, the lens's factors (×10 … ×10²⁴, alone and as ↔/↕ pairs), its
+   * ends and its labels. Measuring later, in the middle of a drag, would force a layout of the whole page
+   * in that frame (the views off screen write in idle time); here the page is laid out anyway.
+   */
+  function warmUp(lang: Lang): void {
+    const keep = (t: SVGTextElement, texts: string[]) => {
+      const was = t.textContent ?? '';
+      for (const x of texts) { t.textContent = x; measure(t); }
+      t.textContent = was;
+    };
+    keep(omegaLabel, [5, 50, 120].map((v) => `Ω = ${omegaText(lang, v, 1)}`));
+    const zooms = [10, 100, 1000, 1e4, 1e10].map(factor);
+    keep(lensZoom, [...zooms, ...zooms.flatMap((a) => zooms.map((b) => `↔ ${a}  ↕ ${b}`))]);
+    for (const t of [...lensEnds, ...lensNames.map((n) => lensLabels[n]), ...names.map((n) => labels[n])]) measure(t);
+  }
+
   /** Factor text: ×10, ×100, ×1000, then powers of ten. */
   const factor = (z: number) => (z <= 1000 ? `×${z}` : `×${pow10(Math.log10(z))}`);
 
@@ -581,6 +600,7 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
     const fs = Math.round(Math.min(34, Math.max(17, r * 0.1)) * (store.get().presenting ? 1.15 : 1));
     svg.style.setProperty('--label-fs', `${fs}px`);
     fontKey = `${fs}`;
+    warmUp(store.get().lang);
     render(model.get(), null);
   };
   const ro = new ResizeObserver(resize);
