@@ -48,7 +48,7 @@ function mountPresets(host: HTMLElement, store: Store): () => void {
     const on = matchingPreset(s);
     buttons.forEach((b, i) => {
       const w = PRESETS[i]!;
-      b.title = tr(s.lang, w === 120 ? 'presets.paper' : w === 180 ? 'presets.antipodal' : 'presets.angle', { w });
+      setAttr(b, 'title', tr(s.lang, w === 120 ? 'presets.paper' : w === 180 ? 'presets.antipodal' : 'presets.angle', { w }));
       setAttr(b, 'aria-pressed', String(on === w));
     });
   };
@@ -115,7 +115,7 @@ export function mountEmbed(root: HTMLElement, store: Store, model: ModelSource, 
   const render = (s: Readonly<State>) => {
     open.href = fullAppLink(s);
     setText(openText, tr(s.lang, 'embed.open'));
-    open.title = tr(s.lang, 'embed.openTitle');
+    setAttr(open, 'title', tr(s.lang, 'embed.openTitle'));
     main.setAttribute('aria-label', tr(s.lang, `embed.figure.${figure}`));
   };
   render(store.get());

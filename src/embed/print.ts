@@ -65,10 +65,14 @@ export function mountPrint(root: HTMLElement, store: Store): () => void {
     }
   };
   const after = () => { stills.forEach((i) => i.remove()); stills = []; };
+  let timer = 0;
+  const schedule = () => { if (!timer) timer = window.setTimeout(() => { timer = 0; render(store.get()); }, 250); };
   const offs = [
-    store.subscribe(render),
+    // the print header is not displayed on screen: its link is brought up to date a moment after a change
+    // (and at once before printing), not in every frame of a drag
+    store.subscribe((s, changed) => { if (changed.has('lang')) render(s); else schedule(); }),
     on(window, 'beforeprint', before),
     on(window, 'afterprint', after),
   ];
-  return () => { offs.forEach((o) => o()); after(); head.remove(); };
+  return () => { offs.forEach((o) => o()); clearTimeout(timer); after(); head.remove(); };
 }

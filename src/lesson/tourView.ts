@@ -102,7 +102,7 @@ export function mountTour(
     showStrip(mode !== 'off');
     strip.dataset.mode = mode;
     setAttr(close, 'aria-label', mode === 'tour' ? T.tour.close : T.exercises.close);
-    close.title = close.getAttribute('aria-label')!;
+    setAttr(close, 'title', close.getAttribute('aria-label')!);
     if (mode === 'off') {
       setWanted([]);
       applyHighlights();

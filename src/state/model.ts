@@ -11,13 +11,13 @@ export type ModelListener = (model: Model, changed: Changed) => void;
 export interface SubscribeOptions {
   /**
    * The element the listener draws into. While it is off screen (scrolled away, or not displayed) its
-   * updates are gathered and drawn in the browser's idle time, at most CATCH_UP_MS later, instead of in the
-   * frame that answers the reader's drag; as it comes on screen it catches up at once.
+   * updates are gathered and drawn once they pause for CATCH_UP_MS (a drag's frames do no work for it);
+   * as it comes on screen it catches up at once, before that frame is painted.
    */
   drawsInto?: Element;
 }
 
-/** The longest an off-screen view waits for idle time before it catches up anyway. */
+/** How long the changes must pause before a view off screen catches up. */
 export const CATCH_UP_MS = 250;
 
 export interface ModelSource {
@@ -50,8 +50,8 @@ export function createModelSource(store: Store): ModelSource {
 }
 
 /**
- * A listener that runs at once while `target` is on screen (or within a small margin of it) and otherwise
- * in idle time with the union of what changed meanwhile. Without IntersectionObserver (old browsers, jsdom)
+ * A listener that runs at once while `target` is on screen, and otherwise, with the union of what changed
+ * meanwhile, once the changes pause for CATCH_UP_MS or the target scrolls into view. Without IntersectionObserver (old browsers, jsdom)
  * every update is drawn at once.
  */
 function whileOnScreen(target: Element, listener: ModelListener, current: () => Model): { listener: ModelListener; stop(): void } {
@@ -59,9 +59,7 @@ function whileOnScreen(target: Element, listener: ModelListener, current: () => 
   let onScreen = true; // until the observer's first report, which comes with the next frame
   let pending: Set<Parameters<Changed['has']>[0]> | null = null;
   let handle = 0;
-  const idle = (cb: () => void): number => (typeof requestIdleCallback === 'function'
-    ? requestIdleCallback(cb, { timeout: CATCH_UP_MS }) : window.setTimeout(cb, CATCH_UP_MS / 2));
-  const cancel = (h: number) => (typeof cancelIdleCallback === 'function' ? cancelIdleCallback(h) : clearTimeout(h));
+  const cancel = (h: number) => clearTimeout(h);
   const catchUp = () => {
     if (handle) cancel(handle);
     handle = 0;
@@ -94,7 +92,12 @@ function whileOnScreen(target: Element, listener: ModelListener, current: () => 
       pending ??= new Set();
       for (const k of changed) pending.add(k);
       if (onScreen) catchUp();
-      else if (!handle) handle = idle(catchUp);
+      else {
+        // debounced: while the reader drags, a view nobody sees does no work at all (drawn in idle time it
+        // still cost the next frame a layout of the whole page); it catches up once the changes pause
+        if (handle) cancel(handle);
+        handle = window.setTimeout(catchUp, CATCH_UP_MS);
+      }
     },
     stop: () => {
       io.disconnect();

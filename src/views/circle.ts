@@ -379,8 +379,8 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
 
     notice.hidden = ok;
     setText(notice, ok ? '' : tr(lang, c.status === 'antipodal' ? 'notice.antipodal' : 'notice.coincident'));
-    wrap.dataset.status = c.status;
-    wrap.dataset.step = String(step);
+    setAttr(wrap, 'data-status', c.status);
+    setAttr(wrap, 'data-step', String(step));
   }
 
   /**

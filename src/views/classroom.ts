@@ -150,10 +150,10 @@ export function mountClassroom(toolbar: HTMLElement, presetHost: HTMLElement, st
     // in the rotation view the presets, [ ] and this field set the turn between the orientations
     setText(omegaField.row.querySelector('label')!, tr(L, s.view === 'rotation' ? 'field.turn' : 'field.omega'));
     setText(resetBtn, tr(L, 'reset.button'));
-    resetBtn.title = tr(L, 'reset.title');
+    setAttr(resetBtn, 'title', tr(L, 'reset.title'));
     presetButtons.forEach((b, i) => {
       const w = PRESETS[i]!;
-      b.title = tr(L, w === 120 ? 'presets.paper' : w === 180 ? 'presets.antipodal' : 'presets.angle', { w });
+      setAttr(b, 'title', tr(L, w === 120 ? 'presets.paper' : w === 180 ? 'presets.antipodal' : 'presets.angle', { w }));
       const cur = matchingPreset(s) === w;
       setAttr(b, 'aria-pressed', String(cur));
     });
@@ -161,7 +161,7 @@ export function mountClassroom(toolbar: HTMLElement, presetHost: HTMLElement, st
     setText(present, tr(L, s.presenting ? 'present.exit' : 'present.enter'));
     setAttr(present, 'aria-pressed', String(s.presenting));
     setAttr(help, 'aria-label', tr(L, 'keys.title'));
-    help.title = tr(L, 'keys.title');
+    setAttr(help, 'title', tr(L, 'keys.title'));
     setText(dTitle, tr(L, 'keys.title'));
     if (dList.dataset.lang !== L) {
       // the global shortcuts, then those src/a11y handles itself (listen, describe), before help and Esc

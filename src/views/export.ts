@@ -1,4 +1,4 @@
-import { download } from '../ui/dom';
+import { download, setAttr } from '../ui/dom';
 /** Export a figure as SVG or PNG (styles inlined, so the file looks the same outside the page) and data as CSV. */
 import { el } from '../ui/dom';
 
@@ -82,7 +82,7 @@ export function exportButtons(kinds: Array<'svg' | 'png' | 'csv'>, run: (k: 'svg
     box.append(b);
     return b;
   });
-  return { box, label: (f) => buttons.forEach((b, i) => { b.setAttribute('aria-label', f(kinds[i]!)); b.title = f(kinds[i]!); }) };
+  return { box, label: (f) => buttons.forEach((b, i) => { b.setAttribute('aria-label', f(kinds[i]!)); setAttr(b, 'title', f(kinds[i]!)); }) };
 }
 
 // issue 11: exports a teacher can paste into slides — the plot with its title, legend, state and link

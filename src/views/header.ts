@@ -85,7 +85,7 @@ export function mountLegend(host: HTMLElement, store: Store): () => void {
     for (const { text, key, li, title } of texts) {
       setText(text, tr(s.lang, key));
       // the short entry names the colour; its title (and the lesson) says what the method does
-      if (title) li.title = tr(s.lang, title);
+      if (title) setAttr(li, 'title', tr(s.lang, title));
     }
     toggles.corrected.checked = s.corrected;
     toggles.subdivision.checked = s.subdivision;

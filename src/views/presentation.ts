@@ -32,9 +32,11 @@ export function mountPresentation(plotHost: HTMLElement, toolbar: HTMLElement, s
       setAttr(b, 'aria-pressed', String(s.plot === PLOTS[i]));
     });
     setText(palette, tr(L, s.projector === 'light' ? 'present.darkRoom' : 'present.brightRoom'));
-    palette.title = tr(L, 'present.paletteTitle');
-    root.dataset.plot = s.plot;
-    root.classList.toggle('projector-dark', s.presenting && s.projector === 'dark');
+    setAttr(palette, 'title', tr(L, 'present.paletteTitle'));
+    // the root's attributes restyle the whole page when written, even to the same value: write changes only
+    if (root.dataset.plot !== s.plot) root.dataset.plot = s.plot;
+    const dark = s.presenting && s.projector === 'dark';
+    if (root.classList.contains('projector-dark') !== dark) root.classList.toggle('projector-dark', dark);
   };
   render(store.get());
   offs.push(store.subscribe(render));

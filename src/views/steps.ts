@@ -37,9 +37,9 @@ export function mountSteps(host: HTMLElement, store: Store): () => void {
     bar.hidden = !revealsSteps(s.view);
     setAttr(bar, 'aria-label', tr(L, 'step.group'));
     setAttr(prev, 'aria-label', tr(L, 'step.prev'));
-    prev.title = tr(L, 'step.prev');
+    setAttr(prev, 'title', tr(L, 'step.prev'));
     setAttr(next, 'aria-label', tr(L, 'step.next'));
-    next.title = tr(L, 'step.next');
+    setAttr(next, 'title', tr(L, 'step.next'));
     setAttr(prev, 'aria-disabled', String(s.step <= 1));
     setAttr(next, 'aria-disabled', String(s.step >= CONSTRUCTION_STEPS));
     setText(count, tr(L, 'step.count', { k: s.step, n: CONSTRUCTION_STEPS }));

@@ -184,7 +184,7 @@ describe.runIf(run)('the classroom', () => {
     expect(await page.locator('.lesson .katex-mathml').count()).toBe(10);
     await page.click('[data-demo="near"]');
     // the demo scrolls back to the stage: the readouts, off screen while the lesson was read, catch up as
-    // they come into view; the lesson, now off screen, in idle time (CATCH_UP_MS at most)
+    // they come into view; the lesson, now off screen, once the changes pause (CATCH_UP_MS)
     await expect.poll(() => readout(page, 'omega'), { timeout: 2000 }).toBe('179.00°');
     await expect.poll(() => page.locator('.lesson [data-live="omega"]').first().textContent(), { timeout: 2000 }).toBe('179.0°');
     expect(errors).toEqual([]);

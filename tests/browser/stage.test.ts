@@ -416,7 +416,7 @@ describe.runIf(run)('the classroom stage', () => {
     await context.close();
   });
 
-  it('a view off screen draws in idle time, not in the frame that answers the drag; on screen it draws at once', async () => {
+  it('a view off screen does no work while the reader drags and catches up when the changes pause; on screen it draws at once', async () => {
     // on a phone the δ plot is below the figure: while the reader drags on the figure it is off screen
     const { page, errors } = await openPage(suite.browser, `${suite.base}#a=0&b=120&t=0.25`, { width: 390, height: 844 });
     await page.evaluate(() => scrollTo(0, 0));
@@ -432,7 +432,19 @@ describe.runIf(run)('the classroom stage', () => {
     expect(await page.locator('#delta-plot').evaluate((e) => e.getBoundingClientRect().top)).toBeGreaterThan(844);
     expect(Math.abs((await cx()) - markerAt(0.25))).toBeLessThan(0.01);
     expect(Math.abs((await setAndRead(0.75)) - markerAt(0.25))).toBeLessThan(0.01); // not drawn in the flush
-    await expect.poll(cx, { timeout: 1000 }).toBeCloseTo(markerAt(0.75), 1); // caught up in idle time
+    // a drag: a change every frame for half a second, and the plot below does not move meanwhile
+    const during = await page.evaluate(async () => {
+      const app = (window as unknown as { __app: { store: { set(p: object): void } } }).__app;
+      const seen = new Set<string>();
+      for (let i = 0; i < 30; i++) {
+        app.store.set({ t: 0.3 + i / 100 });
+        await new Promise((r) => requestAnimationFrame(r));
+        seen.add(document.querySelector('[data-plot="delta-t"]')!.getAttribute('cx')!);
+      }
+      return [...seen];
+    });
+    expect(during).toHaveLength(1);
+    await expect.poll(cx, { timeout: 1500 }).toBeCloseTo(markerAt(0.59), 1); // caught up once the changes paused
     await page.locator('#delta-plot').scrollIntoViewIfNeeded();
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
     expect(Math.abs((await setAndRead(0.5)) - markerAt(0.5))).toBeLessThan(0.01); // on screen: drawn at once
