@@ -60,6 +60,12 @@ function whileOnScreen(target: Element, listener: ModelListener, current: () => 
   let pending: Set<Parameters<Changed['has']>[0]> | null = null;
   let handle = 0;
   const cancel = (h: number) => clearTimeout(h);
+  let last = 0;
+  const wait = () => {
+    const rest = last + CATCH_UP_MS - performance.now();
+    handle = rest > 1 ? window.setTimeout(wait, rest) : 0;
+    if (!handle) catchUp();
+  };
   const catchUp = () => {
     if (handle) cancel(handle);
     handle = 0;
@@ -94,9 +100,10 @@ function whileOnScreen(target: Element, listener: ModelListener, current: () => 
       if (onScreen) catchUp();
       else {
         // debounced: while the reader drags, a view nobody sees does no work at all (drawn in idle time it
-        // still cost the next frame a layout of the whole page); it catches up once the changes pause
-        if (handle) cancel(handle);
-        handle = window.setTimeout(catchUp, CATCH_UP_MS);
+        // still cost the next frame a layout of the whole page); it catches up once the changes pause.
+        // One timer, pushed back by looking at the time of the last change rather than reset every frame.
+        last = performance.now();
+        if (!handle) handle = window.setTimeout(wait, CATCH_UP_MS);
       }
     },
     stop: () => {

@@ -20,9 +20,27 @@ export function svgEl<K extends keyof SVGElementTagNameMap>(tag: K, attrs: Recor
   return e;
 }
 
-/** Set an element's text only when it differs: an unchanged text then costs no style or layout work. */
+/**
+ * Set an element's text only when it differs: an unchanged text then costs no style or layout work. An
+ * element holding one text node has that node's data compared and changed in place (no new node, and no
+ * string built from the whole subtree to compare).
+ */
 export function setText(e: Node, text: string): void {
+  const c = e.firstChild;
+  if (c !== null && c === e.lastChild && c.nodeType === 3) {
+    if ((c as Text).data !== text) {
+      if (text === '') e.textContent = '';
+      else (c as Text).data = text;
+    }
+    return;
+  }
   if (e.textContent !== text) e.textContent = text;
+}
+
+/** An element's text, read cheaply when it is one text node. */
+export function textOf(e: Node): string {
+  const c = e.firstChild;
+  return c !== null && c === e.lastChild && c.nodeType === 3 ? (c as Text).data : e.textContent ?? '';
 }
 
 /** Set an attribute only when it differs. */

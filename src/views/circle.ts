@@ -14,7 +14,7 @@ import { revealed, type StagePart } from '../state/stage';
 import type { Lang, State } from '../state/schema';
 import type { Store } from '../state/store';
 import { angleText, degs, omegaText, pow10, fmt, tr } from '../i18n';
-import { clientToSvg, el, moveCircle, moveLine, moveText, on, px, setAttr, setText, svgEl } from '../ui/dom';
+import { clientToSvg, el, moveCircle, moveLine, moveText, on, px, setAttr, setText, svgEl, textOf } from '../ui/dom';
 import { dragPoints } from '../ui/drag';
 import { leaderLine, markerBox, overlaps, placeLabels, type Box, type LabelRequest } from './placer';
 
@@ -192,10 +192,19 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
   const shapes = new Map<string, Measured>();
   const classOf = new WeakMap<SVGTextElement, string>();
   let fontKey = '';
+  const lastText = new WeakMap<SVGTextElement, [string, string, Measured]>(); // font, text, box
   const measure = (t: SVGTextElement): Measured => {
+    const text = textOf(t);
+    const seen = lastText.get(t);
+    if (seen && seen[0] === fontKey && seen[1] === text) return seen[2];
+    const got = measureShape(t, text);
+    lastText.set(t, [fontKey, text, got]);
+    return got;
+  };
+  const measureShape = (t: SVGTextElement, text: string): Measured => {
     let cls = classOf.get(t);
     if (cls === undefined) { cls = t.getAttribute('class') ?? ''; classOf.set(t, cls); }
-    const k = `${fontKey}|${cls}|${(t.textContent ?? '').replace(/\d/g, '0').replace(/[⁰¹²³⁴⁵⁶⁷⁸⁹]/g, '⁰')}`;
+    const k = `${fontKey}|${cls}|${text.replace(/\d/g, '0').replace(/[⁰¹²³⁴⁵⁶⁷⁸⁹]/g, '⁰')}`;
     const m = shapes.get(k);
     if (m) return m;
     // read only (the box relative to the text's anchor): measuring every label in a row costs one layout
@@ -213,7 +222,13 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
     moveText(t, b.x - m.dx, b.y - m.dy);
   };
 
-  const show = (e: Element, v: boolean) => setAttr(e, 'visibility', v ? 'visible' : 'hidden');
+  // visibility is written by show() alone: remember it here rather than read the attribute back each frame
+  const shown = new WeakMap<Element, boolean>();
+  const show = (e: Element, v: boolean) => {
+    if (shown.get(e) === v) return;
+    shown.set(e, v);
+    e.setAttribute('visibility', v ? 'visible' : 'hidden');
+  };
   const line = (l: SVGLineElement, p: readonly number[], q: readonly number[]) => {
     moveLine(l, X(p), Y(p), X(q), Y(q));
   };

@@ -107,8 +107,8 @@ describe.runIf(run)('the app in Chromium', () => {
       await touch('touchMove', m.cx + m.r * Math.cos(ang), m.cy - m.r * Math.sin(ang));
     }
     await touch('touchEnd', 0, 0);
-    await page.waitForTimeout(200);
-    expect(await readout(page, 'omega')).toBe('120.00°');
+    // on a phone the readouts are below the figure, off screen: they catch up once the drag pauses
+    await expect.poll(() => readout(page, 'omega'), { timeout: 2000 }).toBe('120.00°');
     expect(errors).toEqual([]);
     await context.close();
   });
