@@ -103,7 +103,8 @@ describe.runIf(run)('the sphere view in Chromium', () => {
     const n = await colours(page, { slerp: [0, 114, 178], nlerp: [213, 94, 0], piecewise: [204, 121, 167], globe: [220, 228, 236] });
     expect(n.slerp).toBeGreaterThan(40);
     expect(n.nlerp).toBeGreaterThan(40);
-    expect(n.piecewise).toBeGreaterThan(10);
+    // the subdivision node on the arc (a few pixels: P itself is under M here, a fraction of a degree away)
+    expect(n.piecewise).toBeGreaterThan(4);
     expect(n.globe).toBeGreaterThan(2000);
     await page.screenshot({ path: `${SHOTS}/sphere-default.png` });
     // the listed points obey the construction for the current t (4 decimals)
@@ -120,8 +121,12 @@ describe.runIf(run)('the sphere view in Chromium', () => {
     const { page, errors } = await openPage(suite.browser, `${suite.base}#view=sphere&t=0.3`);
     await waitForSphere(page);
     const before = await coords(page);
-    const bBefore = await labelAt(page, 'B');
-    const [ax, ay] = await labelAt(page, 'A');
+    // where B's point is drawn: its slider sits over the marker (B's label may move aside for A's)
+    const pointAt = async (n: 'A' | 'B') => { const b = (await page.locator(`[data-handle3d="${n}"]`).boundingBox())!; return [b.x + b.width / 2, b.y + b.height / 2] as const; };
+    const pointB = () => pointAt('B');
+    const bBefore = await pointB();
+    // press on A's drawn point (its label may sit away from it, with a leader line)
+    const [ax, ay] = await pointAt('A');
     await page.mouse.move(ax, ay);
     await page.mouse.down();
     for (let i = 1; i <= 8; i++) await page.mouse.move(ax - 6 * i, ay + 4 * i);
@@ -132,7 +137,7 @@ describe.runIf(run)('the sphere view in Chromium', () => {
     expect(Math.abs(Math.hypot(...after.A!) - 1)).toBeLessThan(2e-4);
     expect(after.B).toEqual(before.B);
     // dragging a point did not turn the camera: B is still drawn where it was
-    const bAfter = await labelAt(page, 'B');
+    const bAfter = await pointB();
     expect(Math.hypot(bAfter[0] - bBefore[0], bAfter[1] - bBefore[1])).toBeLessThan(0.5);
     expect(decodeURIComponent(new URL(page.url()).hash)).toMatch(/sa=/);
     // now drag in an empty corner: the camera turns, A stays where it is on the sphere
