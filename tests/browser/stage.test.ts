@@ -451,4 +451,31 @@ describe.runIf(run)('the classroom stage', () => {
     expect(errors).toEqual([]);
     await page.context().close();
   });
+
+  it('rotation view: the form under the aeroplane fits its box and never runs under the play bar', async () => {
+    for (const [w, h] of [[1280, 720], [1366, 768], [1920, 1080]] as const) {
+      for (const lang of ['en', 'uk'] as const) {
+        const { page, errors } = await openPage(suite.browser, `${suite.base}#view=rotation&t=0.4&lang=${lang}`, { width: w, height: h });
+        await page.waitForSelector('.figure-host[data-loaded="rotation"]');
+        await page.waitForTimeout(300);
+        const r = await page.evaluate(() => {
+          const host = document.querySelector('.figure-host') as HTMLElement;
+          const box = (s: string) => document.querySelector(s)!.getBoundingClientRect();
+          const form = box('.rot-form');
+          const bar = box('.tbar');
+          const stage = box('.rotation-figure .gl-stage');
+          const hostBox = host.getBoundingClientRect();
+          return { scrolls: ['auto', 'scroll'].includes(getComputedStyle(host).overflowY), over: host.scrollHeight - host.clientHeight, hostBottom: hostBox.bottom, formBottom: Math.min(form.bottom, hostBox.bottom), barTop: bar.top, stageH: stage.height };
+        });
+        // in English the whole form fits; where the words are longer it scrolls inside the figure's box
+        if (lang === 'en') expect(r.over, `${w}×${h} ${lang}`).toBeLessThanOrEqual(1);
+        if (r.over > 1) expect(r.scrolls, `${w}×${h} ${lang}: the form overflows its box without a scroll`).toBe(true);
+        expect(r.hostBottom, `${w}×${h} ${lang}`).toBeLessThanOrEqual(r.barTop + 0.5);
+        expect(r.formBottom, `${w}×${h} ${lang}`).toBeLessThanOrEqual(r.barTop + 0.5);
+        expect(r.stageH, `${w}×${h} ${lang}`).toBeGreaterThanOrEqual(220); // the aeroplane stays over 200 px across
+        expect(errors).toEqual([]);
+        await page.context().close();
+      }
+    }
+  });
 });
