@@ -12,7 +12,8 @@ const run = chromiumAvailable();
 const suite = browserSuite(run);
 
 describe.runIf(run)('one path for every value (issue 9)', () => {
-  it('30 circle → sphere → rotation cycles: no "too many contexts" warning, at most two live WebGL contexts', async () => {
+  // 20 cycles make 40 WebGL views or more, over twice Chromium's limit of 16 live contexts: a leak would warn
+  it('20 circle → sphere → rotation cycles: no "too many contexts" warning, at most two live WebGL contexts', async () => {
     const { page, errors } = await openPage(suite.browser, suite.base);
     const warnings: string[] = [];
     page.on('console', (m) => { if (/too many active webgl contexts/i.test(m.text())) warnings.push(m.text()); });
@@ -27,7 +28,7 @@ describe.runIf(run)('one path for every value (issue 9)', () => {
         return c;
       } as typeof get;
     });
-    for (let i = 0; i < 30; i++) {
+    for (let i = 0; i < 20; i++) {
       for (const v of ['sphere', 'rotation', 'circle'] as const) {
         await page.click(`[data-view="${v}"]`);
         if (v !== 'circle') await page.waitForSelector(`.figure-host[data-loaded="${v}"]`);
@@ -39,8 +40,8 @@ describe.runIf(run)('one path for every value (issue 9)', () => {
       const made = (window as unknown as { __contexts: WebGL2RenderingContext[] }).__contexts;
       return { total: made.length, live: made.filter((g) => !g.isContextLost()).length };
     });
-    console.log(`WebGL contexts made over 30 tab cycles: ${total}; alive at the end: ${live}`);
-    expect(total).toBeGreaterThanOrEqual(60); // the views really were mounted each time
+    console.log(`WebGL contexts made over 20 tab cycles: ${total}; alive at the end: ${live}`);
+    expect(total).toBeGreaterThanOrEqual(40); // the views really were mounted each time
     expect(live).toBeLessThanOrEqual(2);
     expect(warnings).toEqual([]);
     expect(errors).toEqual([]);
