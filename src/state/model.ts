@@ -51,15 +51,14 @@ export function createModelSource(store: Store): ModelSource {
 
 /**
  * A listener that runs at once while `target` is on screen, and otherwise, with the union of what changed
- * meanwhile, once the changes pause for CATCH_UP_MS or the target scrolls into view. Without IntersectionObserver (old browsers, jsdom)
- * every update is drawn at once.
+ * meanwhile, once the changes pause for CATCH_UP_MS or the target scrolls into view. Without
+ * IntersectionObserver (old browsers, jsdom) every update is drawn at once.
  */
 function whileOnScreen(target: Element, listener: ModelListener, current: () => Model): { listener: ModelListener; stop(): void } {
   if (typeof IntersectionObserver !== 'function') return { listener, stop: () => {} };
   let onScreen = true; // until the observer's first report, which comes with the next frame
   let pending: Set<Parameters<Changed['has']>[0]> | null = null;
   let handle = 0;
-  const cancel = (h: number) => clearTimeout(h);
   let last = 0;
   const wait = () => {
     const rest = last + CATCH_UP_MS - performance.now();
@@ -67,7 +66,7 @@ function whileOnScreen(target: Element, listener: ModelListener, current: () => 
     if (!handle) catchUp();
   };
   const catchUp = () => {
-    if (handle) cancel(handle);
+    clearTimeout(handle);
     handle = 0;
     if (!pending) return;
     const changed = pending;
@@ -109,7 +108,7 @@ function whileOnScreen(target: Element, listener: ModelListener, current: () => 
     stop: () => {
       io.disconnect();
       removeEventListener('scroll', onScroll, { capture: true });
-      if (handle) cancel(handle);
+      clearTimeout(handle);
       if (frame) cancelAnimationFrame(frame);
       handle = 0;
       frame = 0;

@@ -1,7 +1,9 @@
 /** Small DOM helpers shared by the views. */
 
 /** A number for an SVG attribute: rounded to 0.01 px, and never NaN or Infinity (those become 0). */
-export const px = (x: number): string => (Number.isFinite(x) ? String(Math.round(x * 100) / 100) : '0');
+export const px = (x: number): string => String(num(x));
+/** The same rounding as a number, for the SVG DOM's lengths. */
+const num = (x: number): number => (Number.isFinite(x) ? Math.round(x * 100) / 100 : 0);
 
 export function el<K extends keyof HTMLElementTagNameMap>(
   tag: K, attrs: Record<string, string> = {}, text?: string,
@@ -72,8 +74,6 @@ export function moveText(t: SVGTextElement, x: number, y: number): void {
   if (xs && ys && xs.numberOfItems === 1 && ys.numberOfItems === 1) { xs.getItem(0).value = num(x); ys.getItem(0).value = num(y); }
   else { t.setAttribute('x', px(x)); t.setAttribute('y', px(y)); }
 }
-const num = (x: number): number => (Number.isFinite(x) ? Math.round(x * 100) / 100 : 0);
-
 /** Listen, and return the function that stops listening. */
 export function on<E extends Event = Event>(
   target: EventTarget, type: string, handler: (e: E) => void, opts?: AddEventListenerOptions,

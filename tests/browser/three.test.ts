@@ -20,47 +20,44 @@ const labelAt = (page: Page, name: string) => page.evaluate((n) => {
   return [r.left + Number(m[1]), r.top + Number(m[2])] as [number, number];
 }, name);
 
-/** Count pixels near each named colour in a screenshot of the canvas, decoded in the page. */
-async function colours(page: Page, targets: Record<string, [number, number, number]>) {
-  const png = (await page.locator('.gl-canvas').screenshot()).toString('base64');
-  return page.evaluate(async ({ png, targets }) => {
+/**
+ * Pixels near each named colour: in a screenshot of the canvas (`png`, HTML labels included), or in the WebGL
+ * canvas itself (`sel`: rendered now and copied at once, opaque pixels only, so no HTML label counts).
+ */
+const pixelCounts = (page: Page, from: { png: string } | { sel: string }, targets: Record<string, [number, number, number]>) => page.evaluate(async ({ from, targets }) => {
+  let source: HTMLImageElement | HTMLCanvasElement;
+  let opaqueOnly = false;
+  if ('png' in from) {
     const img = new Image();
-    img.src = `data:image/png;base64,${png}`;
+    img.src = `data:image/png;base64,${from.png}`;
     await img.decode();
-    const c = document.createElement('canvas');
-    c.width = img.width;
-    c.height = img.height;
-    const g = c.getContext('2d')!;
-    g.drawImage(img, 0, 0);
-    const d = g.getImageData(0, 0, c.width, c.height).data;
-    const out: Record<string, number> = {};
-    for (const [k, [r, gg, b]] of Object.entries(targets)) {
-      let n = 0;
-      for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i]! - r) + Math.abs(d[i + 1]! - gg) + Math.abs(d[i + 2]! - b) < 40) n++;
-      out[k] = n;
-    }
-    return out;
-  }, { png, targets });
-}
-
-/** Pixels near each named colour in the WebGL canvas itself (rendered now and copied at once: no HTML label counts). */
-const scenePixels = (page: Page, sel: string, targets: Record<string, [number, number, number]>) => page.evaluate(({ sel, targets }) => {
-  const gl = document.querySelector<HTMLCanvasElement>(sel)!;
-  gl.dispatchEvent(new CustomEvent('render-now'));
+    source = img;
+  } else {
+    const gl = document.querySelector<HTMLCanvasElement>(from.sel)!;
+    gl.dispatchEvent(new CustomEvent('render-now'));
+    source = gl;
+    opaqueOnly = true;
+  }
   const c = document.createElement('canvas');
-  c.width = gl.width;
-  c.height = gl.height;
+  c.width = source.width;
+  c.height = source.height;
   const g = c.getContext('2d')!;
-  g.drawImage(gl, 0, 0);
+  g.drawImage(source, 0, 0);
   const d = g.getImageData(0, 0, c.width, c.height).data;
   const out: Record<string, number> = {};
   for (const [k, [r, gg, b]] of Object.entries(targets)) {
     let n = 0;
-    for (let i = 0; i < d.length; i += 4) if (d[i + 3]! > 200 && Math.abs(d[i]! - r) + Math.abs(d[i + 1]! - gg) + Math.abs(d[i + 2]! - b) < 40) n++;
+    for (let i = 0; i < d.length; i += 4) if ((!opaqueOnly || d[i + 3]! > 200) && Math.abs(d[i]! - r) + Math.abs(d[i + 1]! - gg) + Math.abs(d[i + 2]! - b) < 40) n++;
     out[k] = n;
   }
   return out;
-}, { sel, targets });
+}, { from, targets });
+
+async function colours(page: Page, targets: Record<string, [number, number, number]>) {
+  return pixelCounts(page, { png: (await page.locator('.gl-canvas').screenshot()).toString('base64') }, targets);
+}
+
+const scenePixels = (page: Page, sel: string, targets: Record<string, [number, number, number]>) => pixelCounts(page, { sel }, targets);
 
 const rgb = (hex: string): [number, number, number] => [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16)) as [number, number, number];
 
