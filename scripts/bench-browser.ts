@@ -14,7 +14,7 @@ import desktopConfig from 'lighthouse/core/config/desktop-config.js';
 import type { Page } from 'playwright-core';
 import { BROWSER_ARGS, CHROMIUM, launch, serve } from '../tests/browser/harness';
 
-const { url, server } = await serve('dist');
+const { url, server } = await serve(process.env.BENCH_DIST ?? 'dist'); // BENCH_DIST: measure another build
 const browser = await launch();
 
 const stats = (xs: number[]) => {
