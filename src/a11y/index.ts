@@ -9,7 +9,7 @@ import type { ModelSource } from '../state/model';
 import type { StateKey } from '../state/schema';
 import type { Store } from '../state/store';
 import { tr, type MessageKey } from '../i18n';
-import { el, on, setAttr, setText } from '../ui/dom';
+import { debounced, el, on, setAttr, setText } from '../ui/dom';
 import { ownsKey } from '../ui/keys';
 import { createFollower, pitchOf, planTrace, scheduleTrace, PAN_WIDTH, type Follower, type Playing, type TracePlan } from './audio';
 import { describeScene, liveFacts, liveSentence } from './describe';
@@ -172,7 +172,10 @@ export function mountA11y(hosts: A11yHosts, store: Store, model: ModelSource, vo
   ];
 
   // --- the live sentence and the tone that follows δ(t) ---------------------------------------------
-  let timer: ReturnType<typeof setTimeout> | undefined;
+  const later = debounced(() => {
+    const now = model.get();
+    announce(liveSentence(now.state.lang, liveFacts(now)));
+  }, 600);
   let lastT = store.get().t;
   const follow = (d: Model) => {
     const c = d.active;
@@ -215,12 +218,8 @@ export function mountA11y(hosts: A11yHosts, store: Store, model: ModelSource, vo
     if (s.tone && changed.has('t')) follow(d);
     lastT = s.t;
     if (!SENTENCE_KEYS.some((k) => changed.has(k))) return;
-    clearTimeout(timer);
-    if (s.playing) return; // while playing, the sentence would change faster than it can be read
-    timer = setTimeout(() => {
-      const now = model.get();
-      announce(liveSentence(now.state.lang, liveFacts(now)));
-    }, 600);
+    if (s.playing) { later.cancel(); return; } // while playing, the sentence would change faster than it can be read
+    later.poke();
   };
   render(model.get(), null);
   // the first sentence is in place for a screen reader that reads the region, but not announced
@@ -232,7 +231,7 @@ export function mountA11y(hosts: A11yHosts, store: Store, model: ModelSource, vo
     trace,
     dispose() {
       offs.forEach((o) => o());
-      clearTimeout(timer);
+      later.cancel();
       stopSound();
       follower?.dispose();
       voice.cancel();

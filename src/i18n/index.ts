@@ -122,8 +122,12 @@ export function omegaText(lang: Lang, deg: number, digits = 2): string {
   if (!Number.isFinite(deg)) return '—';
   const special = [0, 180, 360];
   let d = digits;
-  const reads = (k: number) => Number(fmt('en', deg, k));
-  while (d < 12 && special.some((v) => deg !== v && reads(d) === v)) d++;
+  // only an angle within 10^−digits of a special value can read as it (rounding moves it by half that):
+  // the others, nearly every Ω a drag passes, skip the formatting loop
+  if (special.some((v) => Math.abs(deg - v) <= 10 ** -digits)) {
+    const reads = (k: number) => Number(fmt('en', deg, k));
+    while (d < 12 && special.some((v) => deg !== v && reads(d) === v)) d++;
+  }
   let s = fmt(lang, deg, d);
   if (d > digits) s = s.replace(/0+$/, '');
   return `${s}°`;

@@ -6,7 +6,7 @@ import { scaleLinear } from 'd3-scale';
 import { line } from 'd3-shape';
 import { createFrame, H, MARGIN, pathCache, W, type Frame } from './frame';
 import type { XY } from '../math/curves';
-import { px, setAttr, setText, svgEl } from '../ui/dom';
+import { moveCircle, moveLine, px, setAttr, setText, svgEl } from '../ui/dom';
 
 export interface DeltaPlotData {
   family: Array<{ omega: number; points: XY[] }>;
@@ -59,6 +59,14 @@ export function createDeltaPlot(svg: SVGSVGElement): DeltaPlot {
   let lastDomain = Number.NaN;
   let lastFrameKey = '';
   let paths = pathCache<XY[]>(() => '');
+  let lastPath: string | null = null;
+  // visibility is written here alone: remembered rather than read back from the attribute every frame
+  const shown = new Map<Element, boolean>();
+  const vis = (e: Element, v: boolean) => {
+    if (shown.get(e) === v) return;
+    shown.set(e, v);
+    e.setAttribute('visibility', v ? 'visible' : 'hidden');
+  };
 
   return {
     update(d) {
@@ -81,6 +89,14 @@ export function createDeltaPlot(svg: SVGSVGElement): DeltaPlot {
       frame.setTitles(d.xTitle, d.yTitle);
       setAttr(zero, 'x1', px(x(0))); setAttr(zero, 'x2', px(x(1)));
       setAttr(zero, 'y1', px(y(0))); setAttr(zero, 'y2', px(y(0)));
+      // The annotation sits in the empty upper-right quadrant; the dashed guides point at the peak.
+      setAttr(peakText, 'x', px(x(0.97)));
+      setAttr(peakText, 'y', px(MARGIN.top + 14));
+      setAttr(peakText, 'text-anchor', 'end');
+      setAttr(centre, 'cx', px(x(0.5)));
+      setAttr(centre, 'cy', px(y(0)));
+      setAttr(centreText, 'x', px(x(0.5) - 8));
+      setAttr(centreText, 'y', px(y(0) + 20));
       while (familyG.childElementCount < d.family.length * 2) {
         familyG.append(svgEl('path', { class: 'curve-family' }), svgEl('text', { class: 'family-label' }));
       }
@@ -98,27 +114,17 @@ export function createDeltaPlot(svg: SVGSVGElement): DeltaPlot {
         setText(t, d.familyLabel(f.omega));
       });
       }
-      // the family label equal to the current Ω is hidden (the bold curve is labelled by the readouts)
-      d.family.forEach((f, i) => setAttr(familyG.children[2 * i + 1]!, 'visibility', Math.abs(f.omega - d.omegaDeg) < 0.5 ? 'hidden' : 'visible'));
-      setAttr(current, 'd', d.current ? paths(d.current) : '');
+      // What moves with Ω and t, written every frame of a drag: through the SVG DOM, and only what changed.
+      // The family label equal to the current Ω is hidden (the bold curve is labelled by the readouts).
+      d.family.forEach((f, i) => vis(familyG.children[2 * i + 1]!, Math.abs(f.omega - d.omegaDeg) >= 0.5));
+      const path = d.current ? paths(d.current) : '';
+      if (path !== lastPath || frameChanged) { current.setAttribute('d', path); lastPath = path; }
       const ok = d.current !== null;
-      const vis = (e: Element, v: boolean) => setAttr(e, 'visibility', v ? 'visible' : 'hidden');
       for (const e of [peakV, peakH, peakText, marker]) vis(e, ok);
-      setAttr(marker, 'cx', px(x(d.t)));
-      setAttr(marker, 'cy', px(y(d.delta)));
-      setAttr(peakV, 'x1', px(x(d.tStar))); setAttr(peakV, 'x2', px(x(d.tStar)));
-      setAttr(peakV, 'y1', px(y(0))); setAttr(peakV, 'y2', px(y(d.epsilon)));
-      setAttr(peakH, 'x1', px(x(0))); setAttr(peakH, 'x2', px(x(d.tStar)));
-      setAttr(peakH, 'y1', px(y(d.epsilon))); setAttr(peakH, 'y2', px(y(d.epsilon)));
-      // The annotation sits in the empty upper-right quadrant; the dashed guides point at the peak.
-      setAttr(peakText, 'x', px(x(0.97)));
-      setAttr(peakText, 'y', px(MARGIN.top + 14));
-      setAttr(peakText, 'text-anchor', 'end');
+      moveCircle(marker, x(d.t), y(d.delta));
+      moveLine(peakV, x(d.tStar), y(0), x(d.tStar), y(d.epsilon));
+      moveLine(peakH, x(0), y(d.epsilon), x(d.tStar), y(d.epsilon));
       setText(peakText, d.peakLabel);
-      setAttr(centre, 'cx', px(x(0.5)));
-      setAttr(centre, 'cy', px(y(0)));
-      setAttr(centreText, 'x', px(x(0.5) - 8));
-      setAttr(centreText, 'y', px(y(0) + 20));
       setText(centreText, d.centreLabel);
     },
   };

@@ -6,7 +6,7 @@ import { scaleLinear, scaleLog, type ScaleContinuousNumeric } from 'd3-scale';
 import { line } from 'd3-shape';
 import { createFrame, H, MARGIN, pathCache, W } from './frame';
 import type { XY } from '../math/curves';
-import { px, setAttr, setText, setTextWithSubscripts, svgEl } from '../ui/dom';
+import { moveCircle, moveLine, moveRect, px, setAttr, setText, setTextWithSubscripts, svgEl } from '../ui/dom';
 
 export interface ErrorPlotData {
   curve: XY[];
@@ -55,13 +55,33 @@ export function createErrorPlot(svg: SVGSVGElement): ErrorPlot {
   let lastFrame = '';
   let paths = pathCache<XY[]>(() => '');
   let y: ScaleContinuousNumeric<number, number> = scaleLinear();
-  const vis = (e: Element, v: boolean) => setAttr(e, 'visibility', v ? 'visible' : 'hidden');
+  let lastCurve: string | null = null;
+  let lastStairs: string | null = null;
+  // visibility is written here alone: remembered rather than read back from the attribute every frame
+  const shown = new Map<Element, boolean>();
+  const vis = (e: Element, v: boolean) => {
+    if (shown.get(e) === v) return;
+    shown.set(e, v);
+    e.setAttribute('visibility', v ? 'visible' : 'hidden');
+  };
+  const extent = new WeakMap<XY[], { max: number; min: number }>();
+  /** The curve's highest point and the lowest positive one (cached per data array: the curve changes with τ, not Ω). */
+  const extentOf = (pts: XY[]) => {
+    let e = extent.get(pts);
+    if (!e) {
+      let max = 0;
+      let min = Infinity;
+      for (const p of pts) { if (p.y > max) max = p.y; if (p.y > 0 && p.y < min) min = p.y; }
+      e = { max, min };
+      extent.set(pts, e);
+    }
+    return e;
+  };
 
   return {
     update(d) {
-      const max = d.curve.reduce((m, p) => Math.max(m, p.y), 0);
-      let min = Infinity;
-      for (const p of d.stairs ?? d.curve) if (p.y > 0) min = Math.min(min, p.y);
+      const max = extentOf(d.curve).max;
+      let min = extentOf(d.stairs ?? d.curve).min;
       if (d.tolerance) min = Math.min(min, d.tolerance);
       const lo = d.log ? 10 ** Math.floor(Math.log10(Math.max(min * 0.5, 1e-14))) : 0;
       const k = `${d.log}:${lo}:${max}`;
@@ -80,9 +100,12 @@ export function createErrorPlot(svg: SVGSVGElement): ErrorPlot {
         frame.setTitles(d.xTitle, d.yTitle);
         lastFrame = frameKey;
       }
-      // long path strings: write them only when they change (the browser re-parses path data on every write)
-      setAttr(curve, 'd', paths(d.curve));
-      setAttr(stairs, 'd', d.stairs ? paths(d.stairs) : '');
+      // long path strings: write them only when they change (the browser re-parses path data on every write);
+      // compared with what was written last, not read back from the attribute
+      const dc = paths(d.curve);
+      if (dc !== lastCurve) { curve.setAttribute('d', dc); lastCurve = dc; }
+      const ds = d.stairs ? paths(d.stairs) : '';
+      if (ds !== lastStairs) { stairs.setAttribute('d', ds); lastStairs = ds; }
       vis(tol, d.tolerance !== null);
       vis(tolText, d.tolerance !== null);
       if (d.tolerance !== null) {
@@ -110,14 +133,11 @@ export function createErrorPlot(svg: SVGSVGElement): ErrorPlot {
       for (const e of [nowLine, nowDot]) vis(e, now);
       vis(nowAfter, now && d.currentAfter !== null);
       if (now) {
-        setAttr(nowLine, 'x1', px(x(d.omegaDeg!))); setAttr(nowLine, 'x2', px(x(d.omegaDeg!)));
-        setAttr(nowLine, 'y1', px(y.range()[0]!)); setAttr(nowLine, 'y2', px(MARGIN.top));
-        setAttr(nowDot, 'cx', px(x(d.omegaDeg!)));
-        setAttr(nowDot, 'cy', px(Y(d.current!)));
-        if (d.currentAfter !== null) {
-          setAttr(nowAfter, 'x', px(x(d.omegaDeg!) - 5.5));
-          setAttr(nowAfter, 'y', px(Y(d.currentAfter) - 5.5));
-        }
+        // these move on every frame of a drag: written through the SVG DOM
+        const nx = x(d.omegaDeg!);
+        moveLine(nowLine, nx, y.range()[0]!, nx, MARGIN.top);
+        moveCircle(nowDot, nx, Y(d.current!));
+        if (d.currentAfter !== null) moveRect(nowAfter, nx - 5.5, Y(d.currentAfter) - 5.5);
       }
     },
   };

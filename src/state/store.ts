@@ -88,6 +88,17 @@ function defaultSchedule(cb: () => void): void {
 /** Keys that only move the animation along: views that do not show t can skip these updates. */
 export const TIME_KEYS: ReadonlySet<keyof State> = new Set<keyof State>(['t', 'playing', 'speed']);
 
+/**
+ * A listener that runs only for a flush that changed one of `keys`: a view whose text follows the language
+ * and a few settings does no work while A is dragged (at 60 updates a second, such no-op rewrites added up).
+ */
+export function onKeys(keys: ReadonlyArray<keyof State>, listener: Listener): Listener {
+  const wanted = new Set(keys);
+  return (state, changed) => {
+    for (const k of changed) if (wanted.has(k)) { listener(state, changed); return; }
+  };
+}
+
 /** True when a flush changed something besides `ignore` (null means the first render: always true). */
 export function touches(changed: ReadonlySet<keyof State> | null, ignore: ReadonlySet<keyof State>): boolean {
   if (!changed) return true;

@@ -67,6 +67,10 @@ export function moveLine(l: SVGLineElement, x1: number, y1: number, x2: number, 
     l.setAttribute('x1', px(x1)); l.setAttribute('y1', px(y1)); l.setAttribute('x2', px(x2)); l.setAttribute('y2', px(y2));
   }
 }
+/** Move an SVG rect's corner, as moveCircle does for circles. */
+export function moveRect(r: SVGRectElement, x: number, y: number): void {
+  if (r.x) { r.x.baseVal.value = num(x); r.y.baseVal.value = num(y); } else { r.setAttribute('x', px(x)); r.setAttribute('y', px(y)); }
+}
 /** Move an SVG text's anchor (its first x and y), as moveCircle does for circles. */
 export function moveText(t: SVGTextElement, x: number, y: number): void {
   const xs = t.x?.baseVal;
@@ -175,4 +179,29 @@ export function setTextWithSubscripts(e: Element, text: string): void {
     }
     return t;
   }));
+}
+
+/**
+ * Run `fn` once `ms` have passed since the last poke(). One timer, moved on by looking at the time of the
+ * last poke when it fires, rather than cleared and set again on every poke: a drag pokes 60 times a second.
+ */
+export function debounced(fn: () => void, ms: number): { poke(): void; cancel(): void } {
+  let handle: ReturnType<typeof setTimeout> | undefined;
+  let last = 0;
+  const due = () => {
+    const rest = last + ms - performance.now();
+    if (rest > 1) { handle = setTimeout(due, rest); return; }
+    handle = undefined;
+    fn();
+  };
+  return {
+    poke() {
+      last = performance.now();
+      handle ??= setTimeout(due, ms);
+    },
+    cancel() {
+      clearTimeout(handle);
+      handle = undefined;
+    },
+  };
 }

@@ -144,6 +144,21 @@ export function mountClassroom(toolbar: HTMLElement, presetHost: HTMLElement, st
     }),
   ];
 
+  // the preset matching the current Ω is pressed: checked on every change (a drag changes Ω each frame),
+  // written only when the match changes
+  let matched: number | null | undefined;
+  const pressed = (s: Readonly<State>) => {
+    const m = matchingPreset(s);
+    if (m === matched) return;
+    matched = m;
+    presetButtons.forEach((b, i) => setAttr(b, 'aria-pressed', String(m === PRESETS[i])));
+  };
+  // the words follow the language, the view and presenting alone
+  const words = new Set<keyof State>(['lang', 'view', 'presenting']);
+  const update = (s: Readonly<State>, changed: ReadonlySet<keyof State>) => {
+    for (const k of changed) if (words.has(k)) { render(s); return; }
+    pressed(s);
+  };
   const render = (s: Readonly<State>) => {
     const L = s.lang;
     setAttr(presets, 'aria-label', tr(L, 'presets.label'));
@@ -154,9 +169,8 @@ export function mountClassroom(toolbar: HTMLElement, presetHost: HTMLElement, st
     presetButtons.forEach((b, i) => {
       const w = PRESETS[i]!;
       setAttr(b, 'title', tr(L, w === 120 ? 'presets.paper' : w === 180 ? 'presets.antipodal' : 'presets.angle', { w }));
-      const cur = matchingPreset(s) === w;
-      setAttr(b, 'aria-pressed', String(cur));
     });
+    pressed(s);
     setText(copy, tr(L, 'share.copy'));
     setText(present, tr(L, s.presenting ? 'present.exit' : 'present.enter'));
     setAttr(present, 'aria-pressed', String(s.presenting));
@@ -177,6 +191,6 @@ export function mountClassroom(toolbar: HTMLElement, presetHost: HTMLElement, st
     document.documentElement.classList.toggle('presenting', s.presenting);
   };
   render(store.get());
-  offs.push(store.subscribe(render));
+  offs.push(store.subscribe(update));
   return () => { offs.forEach((o) => o()); presets.remove(); resetBtn.remove(); copy.remove(); present.remove(); help.remove(); dialog.remove(); };
 }

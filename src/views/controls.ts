@@ -2,7 +2,7 @@
 import type { State } from '../state/schema';
 import { advance, advanceStep, setT, stepT, toggleLoop, togglePlay } from '../state/intents';
 import { fieldNumber, mountNumberField } from './fields';
-import type { Store } from '../state/store';
+import { onKeys, type Store } from '../state/store';
 import { fmt, tr } from '../i18n';
 import { el, on, setAttr, setText } from '../ui/dom';
 
@@ -93,7 +93,7 @@ export function mountControls(host: HTMLElement, store: Store): () => void {
     speed.value = String(s.speed);
   };
   render(store.get());
-  offs.push(store.subscribe(render));
+  offs.push(store.subscribe(onKeys(['lang', 'view', 'playing', 'loop', 't', 'speed'], render)));
   return () => { offs.forEach((o) => o()); bar.remove(); values.remove(); valueErrors.remove(); };
 }
 

@@ -1,6 +1,6 @@
 /** The title bar (title, language) and the legend. */
 import { LANGS, type Lang, type State, type View } from '../state/schema';
-import type { Store } from '../state/store';
+import { onKeys, type Store } from '../state/store';
 import { LANGUAGES, tr, type MessageKey } from '../i18n';
 import { el, on, setAttr, setText } from '../ui/dom';
 
@@ -23,7 +23,7 @@ export function mountHeader(host: HTMLElement, store: Store): () => void {
     lang.value = s.lang;
   };
   render(store.get());
-  offs.push(store.subscribe(render));
+  offs.push(store.subscribe(onKeys(['lang'], render)));
   return () => { offs.forEach((o) => o()); host.replaceChildren(); };
 }
 
@@ -93,6 +93,6 @@ export function mountLegend(host: HTMLElement, store: Store): () => void {
     toggles.cpw.disabled = !s.subdivision;
   };
   render(store.get());
-  offs.push(store.subscribe(render));
+  offs.push(store.subscribe(onKeys(['lang', 'view', 'corrected', 'subdivision', 'cpw'], render)));
   return () => { offs.forEach((o) => o()); box.remove(); };
 }

@@ -5,7 +5,7 @@
  * This view adds the plot chooser and the palette switch, and marks the document for the stylesheet.
  */
 import { PLOTS, type Plot, type State } from '../state/schema';
-import type { Store } from '../state/store';
+import { onKeys, type Store } from '../state/store';
 import { tr } from '../i18n';
 import { el, on, setAttr, setText } from '../ui/dom';
 
@@ -39,7 +39,7 @@ export function mountPresentation(plotHost: HTMLElement, toolbar: HTMLElement, s
     if (root.classList.contains('projector-dark') !== dark) root.classList.toggle('projector-dark', dark);
   };
   render(store.get());
-  offs.push(store.subscribe(render));
+  offs.push(store.subscribe(onKeys(['lang', 'plot', 'projector', 'presenting'], render)));
   return () => {
     offs.forEach((o) => o());
     chooser.remove();

@@ -5,7 +5,7 @@
  * sphere (they reveal the same parts in the same order; the sphere's captions say sphere and great circle).
  */
 import { CONSTRUCTION_STEPS, type State } from '../state/schema';
-import type { Store } from '../state/store';
+import { onKeys, type Store } from '../state/store';
 import { tr, type MessageKey } from '../i18n';
 import { el, on, setAttr, setText } from '../ui/dom';
 
@@ -47,6 +47,6 @@ export function mountSteps(host: HTMLElement, store: Store): () => void {
     bar.dataset.step = String(s.step);
   };
   render(store.get());
-  offs.push(store.subscribe(render));
+  offs.push(store.subscribe(onKeys(['lang', 'view', 'step'], render)));
   return () => { offs.forEach((o) => o()); bar.remove(); };
 }

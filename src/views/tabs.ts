@@ -3,7 +3,7 @@
  * is the largest part of the app). Switching disposes the old view before mounting the new one.
  */
 import type { State, View } from '../state/schema';
-import type { Store } from '../state/store';
+import { onKeys, type Store } from '../state/store';
 import type { ModelSource } from '../state/model';
 import { switchView } from '../state/intents';
 import { tr } from '../i18n';
@@ -81,7 +81,7 @@ export function mountViewTabs(host: HTMLElement, store: Store, model: ModelSourc
     void show(s.view);
   };
   render(store.get());
-  offs.push(store.subscribe(render));
+  offs.push(store.subscribe(onKeys(['lang', 'view'], render)));
   return {
     element,
     dispose: () => { offs.forEach((o) => o()); current?.dispose(); token++; },

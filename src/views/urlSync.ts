@@ -1,7 +1,8 @@
 /** Keep the URL hash in step with the store: decode once at start (and on hashchange), write back debounced. */
-import { decodeHash, encodeHash, URL_KEYS, type State } from '../state/schema';
-import type { Store } from '../state/store';
+import { decodeHash, encodeHash, URL_KEYS } from '../state/schema';
+import { onKeys, type Store } from '../state/store';
 import { linkState, pinsFromLink } from '../state/intents';
+import { debounced } from '../ui/dom';
 import type { Notices } from './notices';
 
 export function reportRejections(notices: Notices, rejected: ReturnType<typeof decodeHash>['rejected']): void {
@@ -11,7 +12,6 @@ export function reportRejections(notices: Notices, rejected: ReturnType<typeof d
 }
 
 export function mountUrlSync(store: Store, notices: Notices): () => void {
-  let timer: ReturnType<typeof setTimeout> | undefined;
   let written = location.hash;
   const write = () => {
     // the hidden views' pairs as a reader would see them after switching (turned to the current Ω)
@@ -21,12 +21,8 @@ export function mountUrlSync(store: Store, notices: Notices): () => void {
     }
     written = h;
   };
-  const keys = new Set<keyof State>(URL_KEYS);
-  const off = store.subscribe((_, changed) => {
-    if (![...changed].some((k) => keys.has(k))) return;
-    clearTimeout(timer);
-    timer = setTimeout(write, 250);
-  });
+  const later = debounced(write, 250);
+  const off = store.subscribe(onKeys(URL_KEYS, later.poke));
   const onHash = () => {
     if (location.hash === written) return;
     // every link key the new hash leaves out returns to its default: the view is exactly the link's
@@ -37,5 +33,5 @@ export function mountUrlSync(store: Store, notices: Notices): () => void {
     written = location.hash;
   };
   window.addEventListener('hashchange', onHash);
-  return () => { off(); clearTimeout(timer); window.removeEventListener('hashchange', onHash); };
+  return () => { off(); later.cancel(); window.removeEventListener('hashchange', onHash); };
 }
