@@ -6,7 +6,8 @@
  * - The same on the sphere view (A dragged on the canvas from its marker round a loop).
  * - Time from navigation to the first drawn figure on loopback.
  * - Lighthouse (performance, accessibility, best practices), mobile and desktop presets.
- * `npm run bench:browser -- --quick` measures the interaction only (no load times, no Lighthouse).
+ * `npm run bench:browser -- --quick` measures the interaction only (no load times, no Lighthouse); `--runs N`
+ * repeats each interaction scenario N times (3 by default) and pools the updates.
  */
 import * as chromeLauncher from 'chrome-launcher';
 import lighthouse from 'lighthouse';
@@ -101,35 +102,65 @@ async function play(page: Page, seconds: number) {
   await page.click('[data-action="play"]');
 }
 
-const rows: string[] = [];
-const report = (what: string, d: { updates: number[]; long: number[] }) => {
-  const s = stats(d.updates);
-  rows.push(`| ${what.padEnd(34)} | ${String(s.n).padStart(7)} | ${s.p50.toFixed(2).padStart(6)} | ${s.p95.toFixed(2).padStart(6)} | ${s.max.toFixed(2).padStart(6)} | ${String(d.long.length).padStart(10)} | ${(d.long.length ? Math.max(...d.long) : 0).toFixed(0).padStart(12)} |`);
-};
+const quick = process.argv.includes('--quick');
+// Each scenario runs RUNS times on a fresh page; the table pools the updates of all runs (one 5-second drag
+// on a 2-core machine is a few hundred updates, and where the scheduler happens to pause the main thread
+// moves its p95 by a millisecond or more from run to run), and lists each run's p95 after it.
+const runsArg = process.argv.indexOf('--runs');
+const RUNS = runsArg > 0 ? Math.max(1, Number(process.argv[runsArg + 1]) || 1) : 3;
+type Sample = { updates: number[]; long: number[] };
+const pooled = new Map<string, Sample[]>();
+const add = (what: string, d: Sample) => { const l = pooled.get(what) ?? []; l.push(d); pooled.set(what, l); };
 
+for (let run = 0; run < RUNS; run++) {
+  {
+    const page = await open('#a=0&b=120&t=0.25');
+    await page.waitForTimeout(500);
+    await take(page);
+    await dragCircle(page, 5);
+    add('circle: drag A for 5 s', await take(page));
+    await play(page, 5);
+    add('circle: play for 5 s', await take(page));
+    await page.context().close();
+  }
+  {
+    const page = await open('#view=sphere&t=0');
+    await page.waitForSelector('.figure-host[data-loaded="sphere"]');
+    await page.waitForTimeout(500);
+    await take(page);
+    await dragSphere(page, 5);
+    add('sphere: drag A for 5 s', await take(page));
+    await play(page, 5);
+    add('sphere: play for 5 s', await take(page));
+    await page.context().close();
+  }
+}
+// Where a slow update's time goes: one more circle drag under a trace, comparing each animation frame's
+// wall time with the CPU time its thread actually ran (a frame whose wall time is far above its CPU time was
+// paused by the scheduler for other threads: raster, compositor, GPU process, on two cores).
+let sched = '';
 {
   const page = await open('#a=0&b=120&t=0.25');
   await page.waitForTimeout(500);
-  await take(page);
+  await browser.startTracing(page, { categories: ['devtools.timeline'] });
   await dragCircle(page, 5);
-  report('circle: drag A for 5 s', await take(page));
-  await play(page, 5);
-  report('circle: play for 5 s', await take(page));
+  const buf = await browser.stopTracing();
   await page.context().close();
+  const events = (JSON.parse(buf.toString()) as { traceEvents: Array<{ name: string; ph: string; dur?: number; tdur?: number }> }).traceEvents;
+  const frames = events.filter((e) => e.name === 'FireAnimationFrame' && e.ph === 'X' && e.dur !== undefined && e.tdur !== undefined);
+  const wall = stats(frames.map((f) => f.dur! / 1000));
+  const cpu = stats(frames.map((f) => f.tdur! / 1000));
+  const ran = frames.reduce((a, f) => a + f.tdur!, 0) / frames.reduce((a, f) => a + f.dur!, 0);
+  const paused = frames.filter((f) => f.dur! - f.tdur! > 1000).length;
+  sched = `\nCircle drag under a trace (${frames.length} animation frames): wall p50 ${wall.p50.toFixed(2)} / p95 ${wall.p95.toFixed(2)} ms, CPU p50 ${cpu.p50.toFixed(2)} / p95 ${cpu.p95.toFixed(2)} ms; the main thread ran ${(ran * 100).toFixed(0)} % of the frames' wall time, ${paused} frames were paused over 1 ms by the scheduler`;
 }
-{
-  const page = await open('#view=sphere&t=0');
-  await page.waitForSelector('.figure-host[data-loaded="sphere"]');
-  await page.waitForTimeout(500);
-  await take(page);
-  await dragSphere(page, 5);
-  report('sphere: drag A for 5 s', await take(page));
-  await play(page, 5);
-  report('sphere: play for 5 s', await take(page));
-  await page.context().close();
+const rows: string[] = [];
+for (const [what, runs] of pooled) {
+  const s = stats(runs.flatMap((r) => r.updates));
+  const long = runs.flatMap((r) => r.long);
+  const each = runs.map((r) => stats(r.updates).p95.toFixed(1)).join(' · ');
+  rows.push(`| ${what.padEnd(34)} | ${String(s.n).padStart(7)} | ${s.p50.toFixed(2).padStart(6)} | ${s.p95.toFixed(2).padStart(6)} | ${s.max.toFixed(2).padStart(6)} | ${String(long.length).padStart(10)} | ${(long.length ? Math.max(...long) : 0).toFixed(0).padStart(12)} | ${each.padEnd(17)} |`);
 }
-
-const quick = process.argv.includes('--quick');
 // Time to the first drawn figure, over 10 loads.
 const firsts: number[] = [];
 const fcps: number[] = [];
@@ -167,10 +198,11 @@ for (const preset of quick ? [] : ['mobile', 'desktop'] as const) {
 await chrome?.kill();
 server.close();
 
-console.log('\nMain-thread time per store update (ms); long tasks (> 50 ms)');
-console.log('| scenario                           | updates |    p50 |    p95 |    max | long tasks | longest (ms) |');
-console.log('|------------------------------------|---------|--------|--------|--------|------------|--------------|');
+console.log(`\nMain-thread time per store update (ms), ${RUNS} runs pooled; long tasks (> 50 ms)`);
+console.log('| scenario                           | updates |    p50 |    p95 |    max | long tasks | longest (ms) | p95 of each run   |');
+console.log('|------------------------------------|---------|--------|--------|--------|------------|--------------|-------------------|');
 for (const r of rows) console.log(r);
+console.log(sched);
 const f = stats(firsts);
 const p = stats(fcps);
 if (!quick) console.log(`\nNavigation to first drawn figure (10 loads, loopback): median ${f.p50.toFixed(0)} ms, max ${f.max.toFixed(0)} ms (goal ≤ 1000 ms); first contentful paint median ${p.p50.toFixed(0)} ms`);

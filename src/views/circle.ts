@@ -159,6 +159,18 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
   const Y = (p: Point2 | readonly number[]) => cy - r * p[1]!;
 
   const key = (n: 'A' | 'B'): 'a' | 'b' => (n === 'A' ? 'a' : 'b');
+  let dragging: 'A' | 'B' | null = null;
+  const said = ['', '']; // what each handle's value text last said
+  /** Handle i's value for assistive technology, written when it changed. */
+  const speak = (i: number, s: Readonly<State>) => {
+    const deg = i === 0 ? s.a : s.b;
+    const k = `${s.lang}|${deg}`;
+    if (said[i] === k) return; // B's value while A is dragged: nothing to rewrite
+    said[i] = k;
+    const h = handles[i]!;
+    setAttr(h, 'aria-valuenow', fmt('en', deg, 1));
+    setAttr(h, 'aria-valuetext', tr(s.lang, 'circle.handleValue', { name: i === 0 ? 'A' : 'B', angle: degs(s.lang, deg) }));
+  };
   const offs: Array<() => void> = [];
   handles.forEach((h, i) => {
     const n = i === 0 ? 'A' : 'B';
@@ -172,6 +184,10 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
         // onto the circle; 0.1° steps: below a pixel on any screen, and they keep readouts and links clean
         constrain: (p, k) => Math.round((projectToCircle(p[0], p[1], store.get()[k] * RAD) / RAD) * 10) / 10,
         commit: (k, v) => store.set({ [k]: v } as Partial<State>),
+        // while the pointer drags a handle its value is announced once, when it is let go (a slider's value
+        // rewritten 60 times a second is noise to a screen reader, and work in every frame of the drag)
+        onStart: () => { dragging = n; },
+        onEnd: () => { dragging = null; speak(i, store.get()); },
       }),
       on<KeyboardEvent>(h, 'keydown', (e) => {
         const step = e.shiftKey || e.key === 'PageUp' || e.key === 'PageDown' ? 10 : 1;
@@ -229,6 +245,13 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
     shown.set(e, v);
     e.setAttribute('visibility', v ? 'visible' : 'hidden');
   };
+  // path data is written by setPath() alone: compared with what was written, not read back (a long string)
+  const paths = new Map<Element, string>();
+  const setPath = (e: Element, d: string) => {
+    if (paths.get(e) === d) return;
+    paths.set(e, d);
+    e.setAttribute('d', d);
+  };
   const line = (l: SVGLineElement, p: readonly number[], q: readonly number[]) => {
     moveLine(l, X(p), Y(p), X(q), Y(q));
   };
@@ -239,7 +262,6 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
     // SVG's y axis points down, so a counter-clockwise sweep in maths is sweep-flag 0.
     return `M${px(X(p0))},${px(Y(p0))}A${rr},${rr} 0 ${Math.abs(sweep) > Math.PI ? 1 : 0} ${sweep > 0 ? 0 : 1} ${px(X(p1))},${px(Y(p1))}`;
   };
-  const said = ['', '']; // what each handle's value text last said
   function render(d: Model, changed: Changed | null): void {
     if (W < 2 || H < 2) return;
     const s = d.state;
@@ -281,12 +303,7 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
     handles.forEach((h, i) => {
       const p = i === 0 ? c.A : c.B;
       h.style.transform = `translate(${px(X(p))}px, ${px(Y(p))}px)`;
-      const deg = i === 0 ? s.a : s.b;
-      const key = `${lang}|${deg}`;
-      if (said[i] === key) return; // B's value while A is dragged: nothing to rewrite
-      said[i] = key;
-      setAttr(h, 'aria-valuenow', fmt('en', deg, 1));
-      setAttr(h, 'aria-valuetext', tr(lang, 'circle.handleValue', { name: i === 0 ? 'A' : 'B', angle: degs(lang, deg) }));
+      if (dragging !== (i === 0 ? 'A' : 'B')) speak(i, s);
     });
     line(rayA, O, c.A);
     line(rayB, O, c.B);
@@ -294,8 +311,8 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
     show(chord, revealed('chord', step));
     const alpha = s.a * RAD;
     const sweep = c.orientation * c.omega;
-    setAttr(arc, 'd', ok ? arcPath(alpha, sweep, 1) : '');
-    setAttr(omegaArc, 'd', ok ? arcPath(alpha, sweep, 0.2) : '');
+    setPath(arc, ok ? arcPath(alpha, sweep, 1) : '');
+    setPath(omegaArc, ok ? arcPath(alpha, sweep, 0.2) : '');
     const mid = alpha + sweep / 2;
     const lr = c.omega < 40 * RAD ? 0.34 : 0.27;
     setAttr(omegaMark, 'x', px(X([lr * Math.cos(mid), 0])));
@@ -316,8 +333,8 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
     if (!changed || changed.has('circleArc')) {
       const tick = (p: ReadonlyArray<number>, r0: number, r1: number) =>
         `M${px(cx + r * p[0]! * r0)},${px(cy - r * p[1]! * r0)}L${px(cx + r * p[0]! * r1)},${px(cy - r * p[1]! * r1)}`;
-      setAttr(slerpTicks, 'd', d.circleArc.slerpTicks.map((p) => tick(p, 1, 1.07)).join(''));
-      setAttr(nlerpTicks, 'd', d.circleArc.nlerpTicks.map((p) => tick(p, 0.93, 1)).join(''));
+      setPath(slerpTicks, d.circleArc.slerpTicks.map((p) => tick(p, 1, 1.07)).join(''));
+      setPath(nlerpTicks, d.circleArc.nlerpTicks.map((p) => tick(p, 0.93, 1)).join(''));
     }
     show(gTicks, ok && revealed('ticks', step));
 
@@ -543,7 +560,7 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
       const sh = Math.sin(th / 2);
       dArc += `${i ? 'L' : 'M'}${px(LX(Math.sin(th)))},${px(LY(-2 * sh * sh))}`;
     }
-    setAttr(lensArc, 'd', dArc);
+    setPath(lensArc, dArc);
     const xa = (x0 + x1) / 2 - span;
     const xb = (x0 + x1) / 2 + span;
     show(lensChord, visible.E);

@@ -24,18 +24,32 @@ export type GlFailure = { ok: false; reason: 'no-webgl' };
 /** What the last dispose left in its renderer's memory counters (a test checks they return to zero). */
 export const glStats: { afterDispose: { geometries: number; textures: number } | null } = { afterDispose: null };
 
-/** Whether this browser can give us a WebGL2 context; asks without creating a renderer. */
-export function webgl2Available(): boolean {
+/** Renderers that draw WebGL on the CPU (a blocklisted or absent GPU, a virtual machine, a remote desktop). */
+const SOFTWARE_GL = /swiftshader|llvmpipe|softpipe|software/i;
+let probed: { ok: boolean; software: boolean } | null = null;
+
+/**
+ * Whether this browser can give us a WebGL2 context, and whether it draws on the CPU; asks once, without
+ * creating a renderer. The renderer's name is read from RENDERER (unmasked in current browsers), or from
+ * WEBGL_debug_renderer_info where that is still needed.
+ */
+function probeWebgl2(): { ok: boolean; software: boolean } {
+  if (probed) return probed;
   try {
     const c = document.createElement('canvas');
     const gl = c.getContext('webgl2');
-    if (!gl) return false;
+    if (!gl) return (probed = { ok: false, software: false });
+    const info = gl.getExtension('WEBGL_debug_renderer_info');
+    const name = `${gl.getParameter(gl.RENDERER) ?? ''} ${info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) ?? '' : ''}`;
     gl.getExtension('WEBGL_lose_context')?.loseContext();
-    return true;
+    return (probed = { ok: true, software: SOFTWARE_GL.test(name) });
   } catch {
-    return false;
+    return (probed = { ok: false, software: false });
   }
 }
+
+/** Whether this browser can give us a WebGL2 context. */
+export const webgl2Available = (): boolean => probeWebgl2().ok;
 
 /**
  * createGlView(host, draw, onLost): a canvas in host with a scene, a camera and OrbitControls. draw() is
@@ -48,13 +62,18 @@ export function createGlView(
   const canvas = el('canvas', { class: 'gl-canvas' });
   const overlay = el('div', { class: 'gl-overlay', 'aria-hidden': 'true' });
   host.append(canvas, overlay);
-  const context = canvas.getContext('webgl2', { antialias: true, alpha: true });
+  // Multisampling costs a software renderer four times the fill of every frame, which on a classroom PC
+  // without a usable GPU makes a drag stutter (on this project's 2-core test machine it halved the sphere's
+  // frame rate): there the edges go without it. Any GPU keeps it.
+  const antialias = !probeWebgl2().software;
+  canvas.dataset.antialias = String(antialias);
+  const context = canvas.getContext('webgl2', { antialias, alpha: true });
   if (!context) {
     canvas.remove();
     overlay.remove();
     return { ok: false, reason: 'no-webgl' };
   }
-  const renderer = new WebGLRenderer({ canvas, context, antialias: true, alpha: true });
+  const renderer = new WebGLRenderer({ canvas, context, antialias, alpha: true });
   renderer.setPixelRatio(Math.min(2, window.devicePixelRatio || 1));
   const scene = new Scene();
   const camera = new PerspectiveCamera(38, 1, 0.1, 50);

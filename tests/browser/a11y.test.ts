@@ -416,6 +416,31 @@ describe.runIf(run)('the keyboard alone', () => {
     await page.context().close();
   });
 
+  it('a circle handle announces its value when a pointer lets it go, not in every frame of the drag; keys change it at once', async () => {
+    const { page, errors } = await openPage(suite.browser, `${suite.base}#a=0&b=120`);
+    const h = page.locator('[data-handle="A"]');
+    expect(await h.getAttribute('aria-valuenow')).toBe('0.0');
+    const c = (await page.locator('.unit-circle').boundingBox())!;
+    const [cx, cy, r] = [c.x + c.width / 2, c.y + c.height / 2, c.width / 2];
+    const at = (deg: number) => [cx + r * Math.cos(deg * Math.PI / 180), cy - r * Math.sin(deg * Math.PI / 180)] as const;
+    await page.mouse.move(...at(0));
+    await page.mouse.down();
+    for (const deg of [10, 20, 30]) await page.mouse.move(...at(deg), { steps: 2 });
+    // the drag has moved A (the store and the drawn point follow), the slider's value waits for the release
+    await expect.poll(() => page.evaluate(() => (window as unknown as { __app: { store: { get(): { a: number } } } }).__app.store.get().a)).toBeCloseTo(30, 0);
+    await page.waitForTimeout(100);
+    expect(await h.getAttribute('aria-valuenow')).toBe('0.0');
+    await page.mouse.up();
+    const a = await page.evaluate(() => (window as unknown as { __app: { store: { get(): { a: number } } } }).__app.store.get().a);
+    await expect.poll(() => h.getAttribute('aria-valuenow')).toBe(a.toFixed(1));
+    expect(await h.getAttribute('aria-valuetext')).toBe(`A at ${a.toFixed(1)}°`);
+    await h.focus();
+    await page.keyboard.press('ArrowRight');
+    await expect.poll(() => h.getAttribute('aria-valuenow')).toBe(Math.round(a + 1).toFixed(1));
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
   it('no keyboard trap: the help dialog keeps focus while open and gives it back on Esc; the focus ring is visible', async () => {
     const { page, errors } = await openPage(suite.browser, suite.base);
     await page.focus('[data-action="help"]');

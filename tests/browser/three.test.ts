@@ -168,6 +168,25 @@ describe.runIf(run)('the sphere view in Chromium', () => {
     await page.context().close();
   });
 
+  it('multisamples on a GPU only: a software renderer (SwiftShader here) draws without it, by the renderer’s name', async () => {
+    const { page, errors } = await openPage(suite.browser, `${suite.base}#view=sphere`);
+    await waitForSphere(page);
+    const got = await page.evaluate(() => {
+      const probe = document.createElement('canvas').getContext('webgl2')!;
+      const info = probe.getExtension('WEBGL_debug_renderer_info');
+      const name = `${probe.getParameter(probe.RENDERER)} ${info ? probe.getParameter(info.UNMASKED_RENDERER_WEBGL) : ''}`;
+      probe.getExtension('WEBGL_lose_context')?.loseContext();
+      const canvas = document.querySelector<HTMLCanvasElement>('.gl-canvas')!;
+      return { name, flag: canvas.dataset.antialias, attrs: canvas.getContext('webgl2')!.getContextAttributes()!.antialias };
+    });
+    const software = /swiftshader|llvmpipe|softpipe|software/i.test(got.name);
+    expect(got.name).toMatch(/SwiftShader/i); // the machine these tests run on has no GPU (--disable-gpu)
+    expect(got.flag).toBe(String(!software));
+    expect(got.attrs).toBe(!software);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
   it('recovers from a lost WebGL context (WEBGL_lose_context)', async () => {
     const { page, errors } = await openPage(suite.browser, `${suite.base}#view=sphere`);
     await waitForSphere(page);
