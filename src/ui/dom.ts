@@ -3,7 +3,7 @@
 /** A number for an SVG attribute: rounded to 0.01 px, and never NaN or Infinity (those become 0). */
 export const px = (x: number): string => String(num(x));
 /** The same rounding as a number, for the SVG DOM's lengths. */
-const num = (x: number): number => (Number.isFinite(x) ? Math.round(x * 100) / 100 : 0);
+export const num = (x: number): number => (Number.isFinite(x) ? Math.round(x * 100) / 100 : 0);
 
 export function el<K extends keyof HTMLElementTagNameMap>(
   tag: K, attrs: Record<string, string> = {}, text?: string,
@@ -56,26 +56,35 @@ export function setAttr(e: Element, name: string, value: string): void {
  * attributes still reflect the values, so a serialised figure is the same. Values are rounded to 0.01 px
  * like px(); a non-finite value draws at 0. Falls back to attributes where the SVG DOM is partial (jsdom).
  */
+/**
+ * One SVG length, written only when it changes: a length is stored in single precision, so the rounded value
+ * is compared as a float (reading it back is far cheaper than a write, which invalidates the element's
+ * style, shape and layout). B's marker and label while A is dragged, O's, the lens's frame: no work.
+ */
+function setLength(len: SVGLength, v: number): void {
+  const x = num(v);
+  if (len.value !== Math.fround(x)) len.value = x;
+}
 export function moveCircle(c: SVGCircleElement, x: number, y: number): void {
-  if (c.cx) { c.cx.baseVal.value = num(x); c.cy.baseVal.value = num(y); } else { c.setAttribute('cx', px(x)); c.setAttribute('cy', px(y)); }
+  if (c.cx) { setLength(c.cx.baseVal, x); setLength(c.cy.baseVal, y); } else { c.setAttribute('cx', px(x)); c.setAttribute('cy', px(y)); }
 }
 export function moveLine(l: SVGLineElement, x1: number, y1: number, x2: number, y2: number): void {
   if (l.x1) {
-    l.x1.baseVal.value = num(x1); l.y1.baseVal.value = num(y1);
-    l.x2.baseVal.value = num(x2); l.y2.baseVal.value = num(y2);
+    setLength(l.x1.baseVal, x1); setLength(l.y1.baseVal, y1);
+    setLength(l.x2.baseVal, x2); setLength(l.y2.baseVal, y2);
   } else {
     l.setAttribute('x1', px(x1)); l.setAttribute('y1', px(y1)); l.setAttribute('x2', px(x2)); l.setAttribute('y2', px(y2));
   }
 }
 /** Move an SVG rect's corner, as moveCircle does for circles. */
 export function moveRect(r: SVGRectElement, x: number, y: number): void {
-  if (r.x) { r.x.baseVal.value = num(x); r.y.baseVal.value = num(y); } else { r.setAttribute('x', px(x)); r.setAttribute('y', px(y)); }
+  if (r.x) { setLength(r.x.baseVal, x); setLength(r.y.baseVal, y); } else { r.setAttribute('x', px(x)); r.setAttribute('y', px(y)); }
 }
 /** Move an SVG text's anchor (its first x and y), as moveCircle does for circles. */
 export function moveText(t: SVGTextElement, x: number, y: number): void {
   const xs = t.x?.baseVal;
   const ys = t.y?.baseVal;
-  if (xs && ys && xs.numberOfItems === 1 && ys.numberOfItems === 1) { xs.getItem(0).value = num(x); ys.getItem(0).value = num(y); }
+  if (xs && ys && xs.numberOfItems === 1 && ys.numberOfItems === 1) { setLength(xs.getItem(0), x); setLength(ys.getItem(0), y); }
   else { t.setAttribute('x', px(x)); t.setAttribute('y', px(y)); }
 }
 /** Listen, and return the function that stops listening. */

@@ -14,7 +14,7 @@ import { revealed, type StagePart } from '../state/stage';
 import type { Lang, State } from '../state/schema';
 import type { Store } from '../state/store';
 import { angleText, degs, omegaText, pow10, fmt, tr } from '../i18n';
-import { clientToSvg, el, moveCircle, moveLine, moveText, on, px, setAttr, setText, svgEl, textOf } from '../ui/dom';
+import { clientToSvg, el, moveCircle, moveLine, moveRect, moveText, num, on, px, setAttr, setText, svgEl, textOf } from '../ui/dom';
 import { dragPoints } from '../ui/drag';
 import { leaderLine, markerBox, overlaps, placeLabels, type Box, type LabelRequest } from './placer';
 
@@ -160,6 +160,7 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
 
   const key = (n: 'A' | 'B'): 'a' | 'b' => (n === 'A' ? 'a' : 'b');
   let dragging: 'A' | 'B' | null = null;
+  const placedAt = ['', '']; // each handle's transform, as last written
   const said = ['', '']; // what each handle's value text last said
   /** Handle i's value for assistive technology, written when it changed. */
   const speak = (i: number, s: Readonly<State>) => {
@@ -302,7 +303,8 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
     }
     handles.forEach((h, i) => {
       const p = i === 0 ? c.A : c.B;
-      h.style.transform = `translate(${px(X(p))}px, ${px(Y(p))}px)`;
+      const moved = `translate(${px(X(p))}px, ${px(Y(p))}px)`;
+      if (placedAt[i] !== moved) { h.style.transform = moved; placedAt[i] = moved; }
       if (dragging !== (i === 0 ? 'A' : 'B')) speak(i, s);
     });
     line(rayA, O, c.A);
@@ -315,8 +317,9 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
     setPath(omegaArc, ok ? arcPath(alpha, sweep, 0.2) : '');
     const mid = alpha + sweep / 2;
     const lr = c.omega < 40 * RAD ? 0.34 : 0.27;
-    setAttr(omegaMark, 'x', px(X([lr * Math.cos(mid), 0])));
-    setAttr(omegaMark, 'y', px(Y([0, lr * Math.sin(mid)]) + 7));
+    const omx = X([lr * Math.cos(mid), 0]);
+    const omy = Y([0, lr * Math.sin(mid)]) + 7;
+    moveText(omegaMark, omx, omy);
     setText(omegaLabel, `Ω = ${omegaText(lang, c.omega / RAD, 1)}`);
     show(omegaArc, ok);
     show(omegaMark, ok);
@@ -347,9 +350,11 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
       const n = gNodes.children[i] as SVGRectElement;
       const nx = X(p);
       const ny = Y(p);
-      setAttr(n, 'x', px(nx - 4.5));
-      setAttr(n, 'y', px(ny - 4.5));
-      setAttr(n, 'transform', `rotate(45 ${px(nx)} ${px(ny)})`);
+      moveRect(n, nx - 4.5, ny - 4.5);
+      // a diamond: the square turned 45° about its centre (through the SVG DOM where there is one)
+      const tl = n.transform?.baseVal;
+      if (tl && tl.numberOfItems === 1) tl.getItem(0).setRotate(45, num(nx), num(ny));
+      else setAttr(n, 'transform', `rotate(45 ${px(nx)} ${px(ny)})`);
     });
     setAttr(pieceLine, 'points', nodes.map((p) => `${px(X(p))},${px(Y(p))}`).join(' '));
 
@@ -366,9 +371,7 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
     obstacles.push({ x: 10, y: 8, w: om.w, h: om.h });
     if (ok) {
       const mm = measure(omegaMark);
-      const ox = Number(omegaMark.getAttribute('x'));
-      const oy = Number(omegaMark.getAttribute('y'));
-      obstacles.push({ x: ox + mm.dx, y: oy + mm.dy, w: mm.w, h: mm.h });
+      obstacles.push({ x: omx + mm.dx, y: omy + mm.dy, w: mm.w, h: mm.h });
     }
     if (lensBox) obstacles.push(lensBox);
     const cm: Point2 = [(c.A[0] + c.B[0]) / 2, (c.A[1] + c.B[1]) / 2];
