@@ -22,9 +22,19 @@ export const withPercent = (lang: Lang, n: string): string => `${n}${LANGUAGES[l
 
 
 /** Translate key in lang, filling {name} placeholders from vars (values are inserted as plain text). */
+/** Each message split once into literal text and {placeholder} names: [text, name, text, name, text…]. */
+const compiled = new Map<string, string[]>();
+
 export function tr(lang: Lang, key: MessageKey, vars: Record<string, string | number> = {}): string {
   const s = LOCALES[lang][key] ?? en[key];
-  return s.replace(/\{(\w+)\}/g, (_, name: string) => (name in vars ? String(vars[name]) : `{${name}}`));
+  let parts = compiled.get(s);
+  if (!parts) { parts = s.split(/\{(\w+)\}/); compiled.set(s, parts); }
+  let out = parts[0]!;
+  for (let i = 1; i < parts.length; i += 2) {
+    const name = parts[i]!;
+    out += (name in vars ? String(vars[name]) : `{${name}}`) + parts[i + 1]!;
+  }
+  return out;
 }
 
 const formatters = new Map<string, Intl.NumberFormat>();
@@ -40,6 +50,7 @@ export function fmt(lang: Lang, x: number, digits = 2): string {
     });
     formatters.set(id, f);
   }
+  if (x > 0) return f.format(x); // no sign to typeset, and it cannot read −0
   const s = f.format(x === 0 ? 0 : x).replace('-', '−');
   return s === '−0' || /^−0[.,]0*$/.test(s) ? s.slice(1) : s;
 }
