@@ -2,7 +2,7 @@
 import { createDeltaPlot } from '../plots/deltaPlot';
 import { createErrorPlot } from '../plots/errorPlot';
 import type { Changed, Model } from '../state/derive';
-import { changedAny, type ModelSource } from '../state/model';
+import { CATCH_UP_MS, changedAny, type ModelSource } from '../state/model';
 import { deltaTable, errorTable, type Table } from '../state/tables';
 import { exportButtons, exportSlide, exportText, toCsvWithNotes } from './export';
 import { csvNotes, slideFor } from './slides';
@@ -10,7 +10,7 @@ import type { Measure } from '../state/schema';
 import type { Store } from '../state/store';
 import { degs, fmt, omegaText, pct, pow10, tr, withPercent } from '../i18n';
 import type { Lang } from '../state/schema';
-import { el, setAttr, setText, svgEl } from '../ui/dom';
+import { debounced, el, setAttr, setText, svgEl } from '../ui/dom';
 
 function panel(host: HTMLElement, id: string, kind: 'delta' | 'error', model: ModelSource, csv: () => Table) {
   const box = el('figure', { class: 'plot', id });
@@ -32,6 +32,11 @@ function panel(host: HTMLElement, id: string, kind: 'delta' | 'error', model: Mo
 export function mountDeltaPlot(host: HTMLElement, model: ModelSource): () => void {
   const { box, svg, caption, labelExports } = panel(host, 'delta-plot', 'delta', model, () => deltaTable(model.get()));
   const plot = createDeltaPlot(svg);
+  const describe = plotLabel(svg, () => {
+    const d = model.get();
+    const L = d.state.lang;
+    return tr(L, 'delta.aria', { omega: omegaText(L, d.omegaDeg, 1), eps: pct(L, d.active.epsilon), tstar: fmt(L, d.active.tStar, 3) });
+  });
   const render = (d: Model, changed: Changed | null) => {
     if (!changedAny(changed, ['active', 'deltaPlot', 'lang'])) return;
     const s = d.state;
@@ -42,7 +47,7 @@ export function mountDeltaPlot(host: HTMLElement, model: ModelSource): () => voi
       setText(caption, tr(L, 'delta.caption'));
       labelExports(L);
     }
-    setAttr(svg, 'aria-label', tr(L, 'delta.aria', { omega: omegaText(L, d.omegaDeg, 1), eps: pct(L, c.epsilon), tstar: fmt(L, c.tStar, 3) }));
+    describe.write(changed);
     plot.update({
       family: d.deltaPlot.family,
       current: d.deltaPlot.current,
@@ -62,7 +67,23 @@ export function mountDeltaPlot(host: HTMLElement, model: ModelSource): () => voi
   };
   render(model.get(), null);
   const off = model.subscribe(render, { drawsInto: box });
-  return () => { off(); box.remove(); };
+  return () => { off(); describe.cancel(); box.remove(); };
+}
+
+/**
+ * A plot's accessible name, which says the current Ω and ε: written at once when the plot is drawn first or
+ * the language changes, and otherwise once the changes pause (a name rewritten 60 times a second during a
+ * drag is work in every frame and nothing a screen reader would read out).
+ */
+function plotLabel(svg: SVGSVGElement, text: () => string): { write(changed: Changed | null): void; cancel(): void } {
+  const now = () => setAttr(svg, 'aria-label', text());
+  const later = debounced(now, CATCH_UP_MS);
+  return {
+    write(changed) {
+      if (!changed || changed.has('lang')) { later.cancel(); now(); } else later.poke();
+    },
+    cancel: later.cancel,
+  };
 }
 
 export function mountErrorPlot(host: HTMLElement, store: Store, model: ModelSource): () => void {
@@ -78,6 +99,11 @@ export function mountErrorPlot(host: HTMLElement, store: Store, model: ModelSour
   controls.append(measureLabel, measureSel, logLabel);
   box.insertBefore(controls, svg);
   const plot = createErrorPlot(svg);
+  const describe = plotLabel(svg, () => {
+    const d = model.get();
+    const L = d.state.lang;
+    return tr(L, 'error.aria', { omega: omegaText(L, d.omegaDeg, 1), eps: pct(L, d.active.epsilon) });
+  });
   measureSel.addEventListener('change', () => store.set({ measure: measureSel.value as Measure }));
   logBox.addEventListener('change', () => store.set({ logScale: logBox.checked }));
 
@@ -99,7 +125,7 @@ export function mountErrorPlot(host: HTMLElement, store: Store, model: ModelSour
     const ok = d.active.status === 'ok';
     const e = d.errorPlot;
     const omaxDeg = e.omegaMax;
-    setAttr(svg, 'aria-label', tr(L, 'error.aria', { omega: omegaText(L, d.omegaDeg, 1), eps: pct(L, d.active.epsilon) }));
+    describe.write(changed);
     plot.update({
       curve: e.curve,
       stairs: e.stairs,
@@ -119,5 +145,5 @@ export function mountErrorPlot(host: HTMLElement, store: Store, model: ModelSour
   };
   render(model.get(), null);
   const off = model.subscribe(render, { drawsInto: box });
-  return () => { off(); box.remove(); };
+  return () => { off(); describe.cancel(); box.remove(); };
 }

@@ -110,3 +110,30 @@ describe('δ(t) sampling follows steep curves (issue 9, bug 12)', () => {
     expect(worst).toBeLessThan(0.5);
   });
 });
+
+describe('the plots’ accessible names', () => {
+  it('say the current Ω at once when drawn and when the language changes, and once the changes pause during a drag', async () => {
+    const { mountDeltaPlot, mountErrorPlot } = await import('../../src/views/plotViews');
+    const { createModelSource, CATCH_UP_MS } = await import('../../src/state/model');
+    const { createStore } = await import('../../src/state/store');
+    const { DEFAULTS } = await import('../../src/state/schema');
+    const host = document.createElement('div');
+    document.body.append(host);
+    const store = createStore({ ...DEFAULTS, a: 0, b: 120 }, () => {});
+    const model = createModelSource(store);
+    const offs = [mountDeltaPlot(host, model), mountErrorPlot(host, store, model)];
+    const names = () => [...host.querySelectorAll('svg.plot-svg')].map((s) => s.getAttribute('aria-label'));
+    expect(names().every((n) => /Ω = 120[.,]0°/.test(n!))).toBe(true);
+    // a drag: Ω changes every frame, the names wait for the pause
+    for (const b of [110, 100, 90]) { store.set({ b }); store.flush(); }
+    expect(names().every((n) => /Ω = 120[.,]0°/.test(n!))).toBe(true);
+    await new Promise((r) => setTimeout(r, CATCH_UP_MS + 60));
+    expect(names().every((n) => /Ω = 90[.,]0°/.test(n!))).toBe(true);
+    // the language: at once
+    store.set({ lang: 'uk' }); store.flush();
+    expect(names().every((n) => /Ω = 90[.,]0°/.test(n!) && /Графік/.test(n!))).toBe(true);
+    offs.forEach((o) => o());
+    model.dispose();
+    host.remove();
+  });
+});
