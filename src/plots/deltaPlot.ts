@@ -30,6 +30,8 @@ export interface DeltaPlot {
   update(d: DeltaPlotData): void;
 }
 
+/** The family labels' font size in the plot's user units (styles.css .family-label). */
+const FAMILY_FONT = 12;
 const maxCache = new WeakMap<object, number>();
 /** The highest point of the family (cached per family array). */
 function familyMax(family: DeltaPlotData['family']): number {
@@ -100,18 +102,30 @@ export function createDeltaPlot(svg: SVGSVGElement): DeltaPlot {
       while (familyG.childElementCount < d.family.length * 2) {
         familyG.append(svgEl('path', { class: 'curve-family' }), svgEl('text', { class: 'family-label' }));
       }
+      // Alternate labels between the peak (above) and the trough (below), so neighbours never collide; a
+      // label that would still touch one placed before it on its side (30° and 90° peak a few px apart
+      // near t = 0.2) moves further out, away from the curves, until it is clear.
+      const placed: Array<{ x0: number; x1: number; y0: number; y1: number }> = [];
       d.family.forEach((f, i) => {
         const p = familyG.children[2 * i] as SVGPathElement;
         const t = familyG.children[2 * i + 1] as SVGTextElement;
         setAttr(p, 'd', paths(f.points));
         p.dataset.omega = String(f.omega);
-        // Alternate labels between the peak (above) and the trough (below), so neighbours never collide.
         const up = i % 2 === 0;
         const ext = f.points.reduce((a, b) => ((up ? b.y > a.y : b.y < a.y) ? b : a));
-        setAttr(t, 'x', px(x(ext.x) + (up ? -3 : 3)));
-        setAttr(t, 'y', px(y(ext.y) + (up ? -5 : 15)));
+        const text = d.familyLabel(f.omega);
+        const lx = x(ext.x) + (up ? -3 : 3);
+        let ly = y(ext.y) + (up ? -5 : 15);
+        // the label's box from its font size (12 user units, styles.css): digits about 0.6 em wide
+        const w = text.length * FAMILY_FONT * 0.6;
+        const box = () => ({ x0: up ? lx - w : lx, x1: up ? lx : lx + w, y0: ly - FAMILY_FONT * 0.9, y1: ly + FAMILY_FONT * 0.3 });
+        const hits = () => placed.some((q) => { const b = box(); return b.x0 < q.x1 + 2 && q.x0 < b.x1 + 2 && b.y0 < q.y1 + 2 && q.y0 < b.y1 + 2; });
+        for (let k = 0; k < 40 && hits(); k++) ly += up ? -1 : 1;
+        placed.push(box());
+        setAttr(t, 'x', px(lx));
+        setAttr(t, 'y', px(ly));
         setAttr(t, 'text-anchor', up ? 'end' : 'start');
-        setText(t, d.familyLabel(f.omega));
+        setText(t, text);
       });
       }
       // What moves with Ω and t, written every frame of a drag: through the SVG DOM, and only what changed.

@@ -91,6 +91,29 @@ describe.runIf(run)('the classroom stage', () => {
     }
   });
 
+  it('the δ plot’s family labels (30° … 170°) never touch one another, in English and Ukrainian, in and out of presentation', async () => {
+    for (const [lang, present] of [['en', false], ['uk', false], ['en', true]] as const) {
+      const { page, errors } = await openPage(suite.browser, `${suite.base}#lang=${lang}`, { width: 1280, height: 720 });
+      if (present) await page.keyboard.press('p');
+      for (const b of [45, 120, 175]) {
+        await setState(page, { a: 0, b });
+        const boxes = await page.evaluate(() => [...document.querySelectorAll<SVGTextElement>('#delta-plot .family-label')]
+          .filter((t) => t.getAttribute('visibility') !== 'hidden')
+          .map((t) => { const r = t.getBBox(); return { text: t.textContent, x: r.x, y: r.y, w: r.width, h: r.height }; }));
+        expect(boxes.length).toBeGreaterThanOrEqual(5);
+        for (let i = 0; i < boxes.length; i++) {
+          for (let j = i + 1; j < boxes.length; j++) {
+            const [p, q] = [boxes[i]!, boxes[j]!];
+            const apart = p.x + p.w <= q.x || q.x + q.w <= p.x || p.y + p.h <= q.y || q.y + q.h <= p.y;
+            expect(apart, `${lang}${present ? ' presenting' : ''} Ω = ${b}°: ${p.text} and ${q.text}`).toBe(true);
+          }
+        }
+      }
+      expect(errors).toEqual([]);
+      await page.context().close();
+    }
+  });
+
   it('on the sphere too, as the camera and the points move', async () => {
     const { page, errors } = await openPage(suite.browser, `${suite.base}#view=sphere`);
     await page.waitForSelector('.figure-host[data-loaded="sphere"]');
