@@ -24,27 +24,36 @@ export type GlFailure = { ok: false; reason: 'no-webgl' };
 /** What the last dispose left in its renderer's memory counters (a test checks they return to zero). */
 export const glStats: { afterDispose: { geometries: number; textures: number } | null } = { afterDispose: null };
 
-/** Renderers that draw WebGL on the CPU (a blocklisted or absent GPU, a virtual machine, a remote desktop). */
-const SOFTWARE_GL = /swiftshader|llvmpipe|softpipe|software/i;
-let probed: { ok: boolean; software: boolean } | null = null;
+/**
+ * Renderers that draw WebGL on the CPU (a blocklisted or absent GPU, a virtual machine, a remote desktop):
+ * SwiftShader (Chromium), llvmpipe and softpipe (Mesa), WARP ("Microsoft Basic Render Driver").
+ */
+const SOFTWARE_GL = /swiftshader|llvmpipe|softpipe|software|basic render driver/i;
+/** What a browser that masks the renderer's name says instead. */
+const MASKED = /^(webkit webgl|mozilla|generic renderer)?$/i;
+let probed: { ok: true; software: boolean } | null = null;
 
 /**
- * Whether this browser can give us a WebGL2 context, and whether it draws on the CPU; asks once, without
- * creating a renderer. The renderer's name is read from RENDERER (unmasked in current browsers), or from
- * WEBGL_debug_renderer_info where that is still needed.
+ * Whether this browser can give us a WebGL2 context, and whether it draws on the CPU; asks without creating a
+ * renderer. The renderer's name is RENDERER (unmasked in current browsers); WEBGL_debug_renderer_info is
+ * asked only where that is masked. A success is remembered; a refusal is asked again at the next mount (a
+ * passing GPU reset or too many contexts must not turn the 3-D views off until the page is reloaded).
  */
 function probeWebgl2(): { ok: boolean; software: boolean } {
   if (probed) return probed;
   try {
     const c = document.createElement('canvas');
     const gl = c.getContext('webgl2');
-    if (!gl) return (probed = { ok: false, software: false });
-    const info = gl.getExtension('WEBGL_debug_renderer_info');
-    const name = `${gl.getParameter(gl.RENDERER) ?? ''} ${info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) ?? '' : ''}`;
+    if (!gl) return { ok: false, software: false };
+    let name = String(gl.getParameter(gl.RENDERER) ?? '');
+    if (MASKED.test(name.trim())) {
+      const info = gl.getExtension('WEBGL_debug_renderer_info');
+      if (info) name = String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL) ?? name);
+    }
     gl.getExtension('WEBGL_lose_context')?.loseContext();
     return (probed = { ok: true, software: SOFTWARE_GL.test(name) });
   } catch {
-    return (probed = { ok: false, software: false });
+    return { ok: false, software: false };
   }
 }
 

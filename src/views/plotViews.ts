@@ -71,16 +71,17 @@ export function mountDeltaPlot(host: HTMLElement, model: ModelSource): () => voi
 }
 
 /**
- * A plot's accessible name, which says the current Ω and ε: written at once when the plot is drawn first or
- * the language changes, and otherwise once the changes pause (a name rewritten 60 times a second during a
- * drag is work in every frame and nothing a screen reader would read out).
+ * A plot's accessible name, which says the current Ω and ε (nothing that follows t): written at once when the
+ * plot is drawn first or the language changes, and once Ω's changes pause (a name rewritten 60 times a second
+ * during a drag is work in every frame and nothing a screen reader would read out). Updates that move t only
+ * (playing) neither write it nor push the pending write back.
  */
 function plotLabel(svg: SVGSVGElement, text: () => string): { write(changed: Changed | null): void; cancel(): void } {
   const now = () => setAttr(svg, 'aria-label', text());
   const later = debounced(now, CATCH_UP_MS);
   return {
     write(changed) {
-      if (!changed || changed.has('lang')) { later.cancel(); now(); } else later.poke();
+      if (!changed || changed.has('lang')) { later.cancel(); now(); } else if (changed.has('omegaDeg')) later.poke();
     },
     cancel: later.cancel,
   };

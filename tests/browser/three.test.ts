@@ -179,10 +179,33 @@ describe.runIf(run)('the sphere view in Chromium', () => {
       const canvas = document.querySelector<HTMLCanvasElement>('.gl-canvas')!;
       return { name, flag: canvas.dataset.antialias, attrs: canvas.getContext('webgl2')!.getContextAttributes()!.antialias };
     });
-    const software = /swiftshader|llvmpipe|softpipe|software/i.test(got.name);
+    const software = /swiftshader|llvmpipe|softpipe|software|basic render driver/i.test(got.name);
     expect(got.name).toMatch(/SwiftShader/i); // the machine these tests run on has no GPU (--disable-gpu)
     expect(got.flag).toBe(String(!software));
     expect(got.attrs).toBe(!software);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('a refused WebGL context is asked for again at the next mount: the sphere comes back without a reload', async () => {
+    const { page, errors } = await openPage(suite.browser, suite.base);
+    // the next view mounted gets no WebGL2 context (a GPU reset, too many contexts)
+    await page.evaluate(() => {
+      const w = window as unknown as { __getContext: typeof HTMLCanvasElement.prototype.getContext };
+      w.__getContext = HTMLCanvasElement.prototype.getContext;
+      HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, id: string, ...rest: unknown[]) {
+        return id === 'webgl2' ? null : (w.__getContext as (...a: unknown[]) => unknown).call(this, id, ...rest);
+      } as typeof HTMLCanvasElement.prototype.getContext;
+    });
+    await page.click('[data-view="sphere"]');
+    await page.waitForSelector('.figure-host[data-loaded="sphere"]');
+    expect(await page.locator('.gl-canvas').count()).toBe(0);
+    await page.evaluate(() => { HTMLCanvasElement.prototype.getContext = (window as unknown as { __getContext: typeof HTMLCanvasElement.prototype.getContext }).__getContext; });
+    await page.click('[data-view="circle"]');
+    await page.click('[data-view="sphere"]');
+    await waitForSphere(page);
+    const n = await colours(page, { slerp: [0, 114, 178], nlerp: [213, 94, 0] });
+    expect(n.slerp).toBeGreaterThan(40);
     expect(errors).toEqual([]);
     await page.context().close();
   });

@@ -132,6 +132,13 @@ describe('the plots’ accessible names', () => {
     // the language: at once
     store.set({ lang: 'uk' }); store.flush();
     expect(names().every((n) => /Ω = 90[.,]0°/.test(n!) && /Графік/.test(n!))).toBe(true);
+    // playing: t moves every frame, which says nothing new about Ω and must not hold the new name back
+    store.set({ b: 60 }); store.flush();
+    for (let k = 0; k < 30; k++) {
+      store.set({ t: (k + 1) / 40 }); store.flush();
+      await new Promise((r) => setTimeout(r, 16));
+    }
+    expect(names().every((n) => /Ω = 60[.,]0°/.test(n!))).toBe(true);
     offs.forEach((o) => o());
     model.dispose();
     host.remove();
