@@ -370,6 +370,24 @@ describe.runIf(run && popplerAvailable())('the printed handout', () => {
     await page.context().close();
   });
 
+  it('prints the stage whole at any page width: the desktop columns’ containment is for the screen only', async () => {
+    for (const width of [794, 1123, 1400]) {
+      const { page, errors } = await openPage(suite.browser, `${suite.base}#a=0&b=120`, { width, height: 900 });
+      await page.emulateMedia({ media: 'print' });
+      const got = await page.evaluate(() => {
+        const r = (q: string) => document.querySelector(q)!.getBoundingClientRect();
+        return { stage: r('#stage').height, circle: r('.circle-svg').height, delta: r('#delta-plot svg').height, readouts: r('.col-panel').height };
+      });
+      // before, from 1100 px on, the stage printed 27 px tall with the figures spilling out of it
+      expect(got.stage, `${width} px`).toBeGreaterThan(got.circle);
+      expect(got.circle, `${width} px`).toBeGreaterThan(300);
+      expect(got.delta, `${width} px`).toBeGreaterThan(150);
+      expect(got.readouts, `${width} px`).toBeGreaterThan(100);
+      expect(errors).toEqual([]);
+      await page.context().close();
+    }
+  });
+
   it('prints the sphere view from a still of its WebGL canvas', async () => {
     const { page, errors } = await openPage(suite.browser, `${suite.base}#view=sphere&t=0.25`);
     await page.waitForSelector('.figure-host[data-loaded="sphere"]');
