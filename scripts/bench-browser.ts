@@ -112,26 +112,20 @@ type Sample = { updates: number[]; long: number[] };
 const pooled = new Map<string, Sample[]>();
 const add = (what: string, d: Sample) => { const l = pooled.get(what) ?? []; l.push(d); pooled.set(what, l); };
 
+const SCENES = [
+  { name: 'circle', hash: '#a=0&b=120&t=0.25', ready: null, drag: dragCircle },
+  { name: 'sphere', hash: '#view=sphere&t=0', ready: '.figure-host[data-loaded="sphere"]', drag: dragSphere },
+] as const;
 for (let run = 0; run < RUNS; run++) {
-  {
-    const page = await open('#a=0&b=120&t=0.25');
+  for (const scene of SCENES) {
+    const page = await open(scene.hash);
+    if (scene.ready) await page.waitForSelector(scene.ready);
     await page.waitForTimeout(500);
     await take(page);
-    await dragCircle(page, 5);
-    add('circle: drag A for 5 s', await take(page));
+    await scene.drag(page, 5);
+    add(`${scene.name}: drag A for 5 s`, await take(page));
     await play(page, 5);
-    add('circle: play for 5 s', await take(page));
-    await page.context().close();
-  }
-  {
-    const page = await open('#view=sphere&t=0');
-    await page.waitForSelector('.figure-host[data-loaded="sphere"]');
-    await page.waitForTimeout(500);
-    await take(page);
-    await dragSphere(page, 5);
-    add('sphere: drag A for 5 s', await take(page));
-    await play(page, 5);
-    add('sphere: play for 5 s', await take(page));
+    add(`${scene.name}: play for 5 s`, await take(page));
     await page.context().close();
   }
 }

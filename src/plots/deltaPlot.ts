@@ -6,7 +6,7 @@ import { scaleLinear } from 'd3-scale';
 import { line } from 'd3-shape';
 import { createFrame, H, MARGIN, pathCache, W, type Frame } from './frame';
 import type { XY } from '../math/curves';
-import { moveCircle, moveLine, px, setAttr, setText, svgEl } from '../ui/dom';
+import { moveCircle, moveLine, ownAttr, px, setAttr, setText, svgEl, visibility } from '../ui/dom';
 
 export interface DeltaPlotData {
   family: Array<{ omega: number; points: XY[] }>;
@@ -61,14 +61,9 @@ export function createDeltaPlot(svg: SVGSVGElement): DeltaPlot {
   let lastDomain = Number.NaN;
   let lastFrameKey = '';
   let paths = pathCache<XY[]>(() => '');
-  let lastPath: string | null = null;
-  // visibility is written here alone: remembered rather than read back from the attribute every frame
-  const shown = new Map<Element, boolean>();
-  const vis = (e: Element, v: boolean) => {
-    if (shown.get(e) === v) return;
-    shown.set(e, v);
-    e.setAttribute('visibility', v ? 'visible' : 'hidden');
-  };
+  // visibility and the current curve's path are written here alone: remembered, not read back every frame
+  const vis = visibility(ownAttr('visibility'));
+  const setPath = ownAttr('d');
 
   return {
     update(d) {
@@ -131,8 +126,7 @@ export function createDeltaPlot(svg: SVGSVGElement): DeltaPlot {
       // What moves with Ω and t, written every frame of a drag: through the SVG DOM, and only what changed.
       // The family label equal to the current Ω is hidden (the bold curve is labelled by the readouts).
       d.family.forEach((f, i) => vis(familyG.children[2 * i + 1]!, Math.abs(f.omega - d.omegaDeg) >= 0.5));
-      const path = d.current ? paths(d.current) : '';
-      if (path !== lastPath || frameChanged) { current.setAttribute('d', path); lastPath = path; }
+      setPath(current, d.current ? paths(d.current) : '');
       const ok = d.current !== null;
       for (const e of [peakV, peakH, peakText, marker]) vis(e, ok);
       moveCircle(marker, x(d.t), y(d.delta));

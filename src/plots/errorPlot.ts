@@ -6,7 +6,7 @@ import { scaleLinear, scaleLog, type ScaleContinuousNumeric } from 'd3-scale';
 import { line } from 'd3-shape';
 import { createFrame, H, MARGIN, pathCache, W } from './frame';
 import type { XY } from '../math/curves';
-import { moveCircle, moveLine, moveRect, px, setAttr, setText, setTextWithSubscripts, svgEl } from '../ui/dom';
+import { moveCircle, moveLine, moveRect, ownAttr, px, setAttr, setText, setTextWithSubscripts, svgEl, visibility } from '../ui/dom';
 
 export interface ErrorPlotData {
   curve: XY[];
@@ -55,15 +55,9 @@ export function createErrorPlot(svg: SVGSVGElement): ErrorPlot {
   let lastFrame = '';
   let paths = pathCache<XY[]>(() => '');
   let y: ScaleContinuousNumeric<number, number> = scaleLinear();
-  let lastCurve: string | null = null;
-  let lastStairs: string | null = null;
-  // visibility is written here alone: remembered rather than read back from the attribute every frame
-  const shown = new Map<Element, boolean>();
-  const vis = (e: Element, v: boolean) => {
-    if (shown.get(e) === v) return;
-    shown.set(e, v);
-    e.setAttribute('visibility', v ? 'visible' : 'hidden');
-  };
+  // visibility and the curves' paths are written here alone: remembered, not read back every frame
+  const vis = visibility(ownAttr('visibility'));
+  const setPath = ownAttr('d');
   const extent = new WeakMap<XY[], { max: number; min: number }>();
   /** The curve's highest point and the lowest positive one (cached per data array: the curve changes with τ, not Ω). */
   const extentOf = (pts: XY[]) => {
@@ -100,12 +94,9 @@ export function createErrorPlot(svg: SVGSVGElement): ErrorPlot {
         frame.setTitles(d.xTitle, d.yTitle);
         lastFrame = frameKey;
       }
-      // long path strings: write them only when they change (the browser re-parses path data on every write);
-      // compared with what was written last, not read back from the attribute
-      const dc = paths(d.curve);
-      if (dc !== lastCurve) { curve.setAttribute('d', dc); lastCurve = dc; }
-      const ds = d.stairs ? paths(d.stairs) : '';
-      if (ds !== lastStairs) { stairs.setAttribute('d', ds); lastStairs = ds; }
+      // long path strings: written only when they change (the browser re-parses path data on every write)
+      setPath(curve, paths(d.curve));
+      setPath(stairs, d.stairs ? paths(d.stairs) : '');
       vis(tol, d.tolerance !== null);
       vis(tolText, d.tolerance !== null);
       if (d.tolerance !== null) {

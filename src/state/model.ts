@@ -5,6 +5,7 @@
  */
 import { createDerive, type Changed, type Model, type ModelKey } from './derive';
 import type { Store } from './store';
+import { debounced } from '../ui/debounce';
 
 export type ModelListener = (model: Model, changed: Changed) => void;
 
@@ -58,21 +59,16 @@ function whileOnScreen(target: Element, listener: ModelListener, current: () => 
   if (typeof IntersectionObserver !== 'function') return { listener, stop: () => {} };
   let onScreen = true; // until the observer's first report, which comes with the next frame
   let pending: Set<Parameters<Changed['has']>[0]> | null = null;
-  let handle = 0;
-  let last = 0;
-  const wait = () => {
-    const rest = last + CATCH_UP_MS - performance.now();
-    handle = rest > 1 ? window.setTimeout(wait, rest) : 0;
-    if (!handle) catchUp();
-  };
   const catchUp = () => {
-    clearTimeout(handle);
-    handle = 0;
+    later.cancel();
     if (!pending) return;
     const changed = pending;
     pending = null;
     listener(current(), changed);
   };
+  // debounced: while the reader drags, a view nobody sees does no work at all (drawn in idle time it still
+  // cost the next frame a layout of the whole page); it catches up once the changes pause
+  const later = debounced(catchUp, CATCH_UP_MS);
   // an element that only touches the viewport's edge (the lesson just below the stage) is not on screen:
   // the second threshold reports the first visible pixel
   const io = new IntersectionObserver((entries) => {
@@ -97,20 +93,13 @@ function whileOnScreen(target: Element, listener: ModelListener, current: () => 
       pending ??= new Set();
       for (const k of changed) pending.add(k);
       if (onScreen) catchUp();
-      else {
-        // debounced: while the reader drags, a view nobody sees does no work at all (drawn in idle time it
-        // still cost the next frame a layout of the whole page); it catches up once the changes pause.
-        // One timer, pushed back by looking at the time of the last change rather than reset every frame.
-        last = performance.now();
-        if (!handle) handle = window.setTimeout(wait, CATCH_UP_MS);
-      }
+      else later.poke();
     },
     stop: () => {
       io.disconnect();
       removeEventListener('scroll', onScroll, { capture: true });
-      clearTimeout(handle);
+      later.cancel();
       if (frame) cancelAnimationFrame(frame);
-      handle = 0;
       frame = 0;
       pending = null;
     },

@@ -45,6 +45,24 @@ export function textOf(e: Node): string {
   return c !== null && c === e.lastChild && c.nodeType === 3 ? (c as Text).data : e.textContent ?? '';
 }
 
+/**
+ * A writer for one attribute that a view alone writes: the value is compared with the one it wrote last,
+ * never read back from the element (reading a long path string back costs more than the write it saves).
+ * Visibility, path data: one writer per attribute, shared by all the view's elements.
+ */
+export function ownAttr(name: string): (e: Element, value: string) => void {
+  const last = new WeakMap<Element, string>();
+  return (e, value) => {
+    if (last.get(e) === value) return;
+    last.set(e, value);
+    e.setAttribute(name, value);
+  };
+}
+
+/** Show or hide an element through an ownAttr('visibility') writer. */
+export const visibility = (write: (e: Element, value: string) => void) =>
+  (e: Element, v: boolean): void => write(e, v ? 'visible' : 'hidden');
+
 /** Set an attribute only when it differs. */
 export function setAttr(e: Element, name: string, value: string): void {
   if (e.getAttribute(name) !== value) e.setAttribute(name, value);
@@ -190,27 +208,3 @@ export function setTextWithSubscripts(e: Element, text: string): void {
   }));
 }
 
-/**
- * Run `fn` once `ms` have passed since the last poke(). One timer, moved on by looking at the time of the
- * last poke when it fires, rather than cleared and set again on every poke: a drag pokes 60 times a second.
- */
-export function debounced(fn: () => void, ms: number): { poke(): void; cancel(): void } {
-  let handle: ReturnType<typeof setTimeout> | undefined;
-  let last = 0;
-  const due = () => {
-    const rest = last + ms - performance.now();
-    if (rest > 1) { handle = setTimeout(due, rest); return; }
-    handle = undefined;
-    fn();
-  };
-  return {
-    poke() {
-      last = performance.now();
-      handle ??= setTimeout(due, ms);
-    },
-    cancel() {
-      clearTimeout(handle);
-      handle = undefined;
-    },
-  };
-}

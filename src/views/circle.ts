@@ -14,7 +14,7 @@ import { revealed, type StagePart } from '../state/stage';
 import type { Lang, State } from '../state/schema';
 import type { Store } from '../state/store';
 import { angleText, degs, omegaText, pow10, fmt, tr } from '../i18n';
-import { clientToSvg, el, moveCircle, moveLine, moveRect, moveText, num, on, px, setAttr, setText, svgEl, textOf } from '../ui/dom';
+import { clientToSvg, el, moveCircle, moveLine, moveRect, moveText, num, on, ownAttr, px, setAttr, setText, svgEl, textOf, visibility } from '../ui/dom';
 import { dragPoints } from '../ui/drag';
 import { leaderLine, markerBox, overlaps, placeLabels, type Box, type LabelRequest } from './placer';
 
@@ -240,19 +240,9 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
   };
 
   // visibility is written by show() alone: remember it here rather than read the attribute back each frame
-  const shown = new WeakMap<Element, boolean>();
-  const show = (e: Element, v: boolean) => {
-    if (shown.get(e) === v) return;
-    shown.set(e, v);
-    e.setAttribute('visibility', v ? 'visible' : 'hidden');
-  };
+  const show = visibility(ownAttr('visibility'));
   // path data is written by setPath() alone: compared with what was written, not read back (a long string)
-  const paths = new Map<Element, string>();
-  const setPath = (e: Element, d: string) => {
-    if (paths.get(e) === d) return;
-    paths.set(e, d);
-    e.setAttribute('d', d);
-  };
+  const setPath = ownAttr('d');
   const line = (l: SVGLineElement, p: readonly number[], q: readonly number[]) => {
     moveLine(l, X(p), Y(p), X(q), Y(q));
   };

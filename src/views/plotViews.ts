@@ -10,7 +10,8 @@ import type { Measure } from '../state/schema';
 import type { Store } from '../state/store';
 import { degs, fmt, omegaText, pct, pow10, tr, withPercent } from '../i18n';
 import type { Lang } from '../state/schema';
-import { debounced, el, setAttr, setText, svgEl } from '../ui/dom';
+import { debounced } from '../ui/debounce';
+import { el, setAttr, setText, svgEl } from '../ui/dom';
 
 function panel(host: HTMLElement, id: string, kind: 'delta' | 'error', model: ModelSource, csv: () => Table) {
   const box = el('figure', { class: 'plot', id });

@@ -2,7 +2,7 @@
 import { decodeHash, encodeHash, URL_KEYS } from '../state/schema';
 import { onKeys, type Store } from '../state/store';
 import { linkState, pinsFromLink } from '../state/intents';
-import { debounced } from '../ui/dom';
+import { debounced } from '../ui/debounce';
 import type { Notices } from './notices';
 
 export function reportRejections(notices: Notices, rejected: ReturnType<typeof decodeHash>['rejected']): void {
