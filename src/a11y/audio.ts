@@ -8,7 +8,7 @@
  * turns a plan into audio nodes on any BaseAudioContext, so a test renders it through an OfflineAudioContext
  * and measures the pitch in the samples.
  */
-import type { XY } from '../math/curves';
+import { hermiteAt, type Knot, type XY } from '../math/curves';
 
 export type EventKind = 'cross' | 'max' | 'min' | 'mark';
 
@@ -53,6 +53,8 @@ const yOf = (v: number, log: boolean, floor: number): number => (log ? Math.log1
  * own range (its minimum is the lowest note, its maximum the highest), so the shape can be heard at any Ω.
  * Events: every crossing of `level` strictly inside the curve, the maximum, an interior minimum, and `mark`.
  */
+const hasSlope = (p: XY): p is Knot => typeof (p as { dy?: unknown }).dy === 'number';
+
 export function planTrace(points: ReadonlyArray<XY>, options: TraceOptions = {}): TracePlan {
   const duration = options.duration ?? 3;
   const steps = options.steps ?? 512;
@@ -75,7 +77,8 @@ export function planTrace(points: ReadonlyArray<XY>, options: TraceOptions = {})
     if (y > hi) { hi = y; iMax = i; }
     if (y < lo) { lo = y; iMin = i; }
   });
-  // Resample at equal x steps by linear interpolation between the curve's points.
+  // Resample at equal x steps between the curve's points: along the Hermite segment where the points carry
+  // slopes (δ(t)'s knots, drawn as those segments), linearly otherwise.
   let j = 0;
   for (let i = 0; i < steps; i++) {
     const x = x0 + (span * i) / (steps - 1);
@@ -83,7 +86,7 @@ export function planTrace(points: ReadonlyArray<XY>, options: TraceOptions = {})
     const a = pts[j]!;
     const b = pts[j + 1]!;
     const u = b.x > a.x ? Math.min(1, Math.max(0, (x - a.x) / (b.x - a.x))) : 0;
-    const y = yOf(a.y, log, floor) * (1 - u) + yOf(b.y, log, floor) * u;
+    const y = !log && hasSlope(a) && hasSlope(b) ? hermiteAt(a, b, u) : yOf(a.y, log, floor) * (1 - u) + yOf(b.y, log, floor) * u;
     freq[i] = pitchOf(y, lo, hi);
     pan[i] = PAN_WIDTH * (2 * (x - x0) / span - 1);
   }

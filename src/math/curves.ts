@@ -1,5 +1,5 @@
 /** The plots' curves as pure functions of the maths: no DOM here. Angles in the data are degrees. */
-import { delta, maxError, maxErrorAt } from './lag';
+import { delta, deltaSlopeUnchecked, maxError, maxErrorAt } from './lag';
 import { planSubdivision, type SubdivisionMethod } from './subdivide';
 
 /** The three ways to measure the error of one nlerp: the paper's (per piece), global time, and angle. */
@@ -11,40 +11,62 @@ const RAD = Math.PI / 180;
 export interface XY { x: number; y: number }
 
 /**
- * How far (in δ) a chord between two samples may stray from the curve before the interval is split:
- * 1e-4 is 0.04 px on the plot's 480 × 300 drawing (0.16 px on a slide exported at 4×), with 67 points for
- * small Ω and 245 at Ω = 179.9° (2e-5 gave 203–611 points, each one more number to format and parse per frame).
+ * A point of δ(t) with the curve's slope there: consecutive knots are joined by the cubic Hermite segment
+ * through both points with both slopes (a cubic Bézier with control points a third of the way along each
+ * tangent), which follows δ far more closely per point than a chord does.
  */
-const DELTA_FLATNESS = 1e-4;
-const MAX_REFINE_DEPTH = 14;
+export interface Knot extends XY { dy: number }
+
+/** The cubic Hermite segment from knot a to knot b at fraction u ∈ [0, 1] of the interval. */
+export function hermiteAt(a: Knot, b: Knot, u: number): number {
+  const h = b.x - a.x;
+  const u2 = u * u;
+  const u3 = u2 * u;
+  return (2 * u3 - 3 * u2 + 1) * a.y + (u3 - 2 * u2 + u) * h * a.dy + (-2 * u3 + 3 * u2) * b.y + (u3 - u2) * h * b.dy;
+}
 
 /**
- * δ(t) for t on [0, 1]: `steps` even intervals (t = ½, the inflection, is always a sample), each split further where the curve bends (the chord's
- * midpoint more than DELTA_FLATNESS from the curve), so the near-vertical rise at t → 0 for Ω → 180°
- * is followed as closely as the flat middle; plus the exact t* where the maximum sits.
+ * How far (in δ) a Hermite segment may stray from the curve, checked at its quarter points, before it is
+ * split: 1e-4 is 0.04 px on the plot's 480 × 300 drawing (0.16 px on a slide exported at 4×), the same bound
+ * the chords it replaces had. It takes 7 knots up to Ω = 60°, 13 at 120°, 19 at 150° and 45 at 179.9°, where
+ * the chords needed 67–245 points: every point is numbers to format and parse, in every frame of a drag.
  */
-export function deltaCurve(omegaDeg: number, steps = 64): XY[] {
+const DELTA_TOLERANCE = 1e-4;
+const MAX_REFINE_DEPTH = 20;
+/** The starting knots: t = ½ (the inflection) is one of them. */
+const START_STEPS = 4;
+
+/**
+ * δ(t) for t on [0, 1] as Hermite knots: START_STEPS even intervals plus the exact t* and 1 − t* where the
+ * maximum and minimum sit (so the drawn peak is the true ε, with slope 0), each interval split at its middle
+ * while the segment misses δ by more than DELTA_TOLERANCE at t = ¼, ½ or ¾ of it, so the near-vertical
+ * rise at t → 0 for Ω → 180° is followed as closely as the flat middle.
+ */
+export function deltaCurve(omegaDeg: number): Knot[] {
   const w = omegaDeg * RAD;
-  const pts: XY[] = [{ x: 0, y: delta(0, w) }];
-  const refine = (t0: number, y0: number, t1: number, y1: number, depth: number): void => {
-    const tm = (t0 + t1) / 2;
-    const ym = delta(tm, w);
-    if (depth < MAX_REFINE_DEPTH && Math.abs(ym - (y0 + y1) / 2) > DELTA_FLATNESS) {
-      refine(t0, y0, tm, ym, depth + 1);
-      refine(tm, ym, t1, y1, depth + 1);
+  const knot = (t: number): Knot => ({ x: t, y: delta(t, w), dy: deltaSlopeUnchecked(t, w) });
+  const ts = maxErrorAt(w);
+  const starts: number[] = [];
+  for (let i = 0; i <= START_STEPS; i++) starts.push(i / START_STEPS);
+  starts.push(ts, 1 - ts);
+  starts.sort((p, q) => p - q);
+  const pts: Knot[] = [knot(starts[0]!)];
+  const at = hermiteAt;
+  const refine = (a: Knot, b: Knot, depth: number): void => {
+    const m = knot((a.x + b.x) / 2);
+    const off = (u: number) => Math.abs(at(a, b, u) - delta(a.x + u * (b.x - a.x), w));
+    if (depth < MAX_REFINE_DEPTH && (Math.abs(at(a, b, 0.5) - m.y) > DELTA_TOLERANCE || off(0.25) > DELTA_TOLERANCE || off(0.75) > DELTA_TOLERANCE)) {
+      refine(a, m, depth + 1);
+      refine(m, b, depth + 1);
     } else {
-      pts.push({ x: t1, y: y1 });
+      pts.push(b);
     }
   };
-  for (let i = 0; i < steps; i++) {
-    const t0 = i / steps;
-    const t1 = (i + 1) / steps;
-    refine(t0, pts[pts.length - 1]!.y, t1, delta(t1, w), 0);
+  for (let i = 1; i < starts.length; i++) {
+    if (starts[i]! - starts[i - 1]! < 1e-12) continue; // t* on a grid point
+    refine(pts[pts.length - 1]!, knot(starts[i]!), 0);
   }
-  // The peak and trough are exact points of the curve, so the drawn maximum is the true ε.
-  const ts = maxErrorAt(w);
-  pts.push({ x: ts, y: delta(ts, w) }, { x: 1 - ts, y: delta(1 - ts, w) });
-  return pts.sort((p, q) => p.x - q.x);
+  return pts;
 }
 
 /** The error of one piece of angle Ω (radians) in the chosen measure, for an arc cut in n pieces. */

@@ -1,12 +1,12 @@
 export { MathError, isMathError, type MathErrorCode } from './errors';
 export { clamp, tanMinusX } from './epsilon';
 export * from './thresholds';
-export { deltaCurve, errorCurve, staircase, measureOf, FAMILY_DEG, type Measure, type XY } from './curves';
+export { deltaCurve, hermiteAt, errorCurve, staircase, measureOf, FAMILY_DEG, type Measure, type XY, type Knot } from './curves';
 export { dot, norm, normalize, lerp, angleBetween, unitAngle, mid, type Vec, type MutVec } from './vec';
 export {
   slerp, slerpInto, nlerp, nlerpInto, correctedNlerp, correctedNlerpInto, slerpTextbookInto, slerpInterpolator, type SlerpInterpolator,
 } from './interpolate';
-export { delta, deltaUnchecked, maxError, maxErrorAt, maxAngleForError, angularError, maxGapAt, SMALL_ANGLE_T_STAR } from './lag';
+export { delta, deltaUnchecked, deltaSlopeUnchecked, maxError, maxErrorAt, maxAngleForError, angularError, maxGapAt, SMALL_ANGLE_T_STAR } from './lag';
 export {
   planSubdivision, subdivide, piecewiseNlerp, piecewiseNlerpInto, errorMeasures,
   type SubdivisionMethod, type SubdivisionPlan, type ErrorMeasures,

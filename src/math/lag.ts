@@ -28,6 +28,17 @@ export function deltaUnchecked(t: number, omega: number): number {
 }
 
 /**
+ * dδ/dt without validation: −1 + (Ω/2)·sec²((t − ½)Ω) / tan(Ω/2), written as ((Ω/2)·tan²((t − ½)Ω) − g(Ω/2)) / tan(Ω/2)
+ * with g(x) = tan x − x, so small Ω loses nothing to cancellation (the slope is O(Ω²) there).
+ */
+export function deltaSlopeUnchecked(t: number, omega: number): number {
+  if (omega === 0) return 0;
+  const h = omega / 2;
+  const q = Math.tan((t - 0.5) * omega);
+  return (h * q * q - tanMinusX(h)) / Math.tan(h);
+}
+
+/**
  * delta(t, Ω) is the lag function (2): the parameter shift with SLERP(t) = NLERP(t + δ(t)),
  *   δ(t) = 1/2 − t + tan((t − 1/2)Ω) / (2 tan(Ω/2)).
  * t is clamped to [0, 1]; Ω in radians, 0 ≤ Ω < π (Ω ≥ π: MathError 'antipodal'). δ ≡ 0 at Ω = 0.

@@ -3,14 +3,15 @@
  * current Ω in bold, the marker at (t, δ(t)), the centre of symmetry and the maximum ε at t*.
  */
 import { scaleLinear } from 'd3-scale';
-import { line } from 'd3-shape';
+import { pathRound } from 'd3-path';
 import { createFrame, H, MARGIN, pathCache, W, type Frame } from './frame';
-import type { XY } from '../math/curves';
+import type { Knot } from '../math/curves';
 import { moveCircle, moveLine, ownAttr, px, setAttr, setText, svgEl, visibility } from '../ui/dom';
 
 export interface DeltaPlotData {
-  family: Array<{ omega: number; points: XY[] }>;
-  current: XY[] | null;
+  /** δ(t) as Hermite knots (math/curves deltaCurve): each pair of knots is drawn as one cubic Bézier. */
+  family: Array<{ omega: number; points: Knot[] }>;
+  current: Knot[] | null;
   omegaDeg: number;
   t: number;
   delta: number;
@@ -44,6 +45,22 @@ function familyMax(family: DeltaPlotData['family']): number {
   return m;
 }
 
+/**
+ * The path through Hermite knots: from each knot to the next, the cubic Bézier with its control points a
+ * third of the interval along each knot's tangent. The scales are linear, so the Bézier drawn in pixels is
+ * exactly the image of the Hermite segment in (t, δ). Coordinates are rounded to 0.01 px, like px().
+ */
+export function hermitePath(pts: ReadonlyArray<Knot>, x: (v: number) => number, y: (v: number) => number): string {
+  const p = pathRound(2);
+  pts.forEach((b, i) => {
+    if (i === 0) { p.moveTo(x(b.x), y(b.y)); return; }
+    const a = pts[i - 1]!;
+    const h = (b.x - a.x) / 3;
+    p.bezierCurveTo(x(a.x + h), y(a.y + h * a.dy), x(b.x - h), y(b.y - h * b.dy), x(b.x), y(b.y));
+  });
+  return String(p);
+}
+
 export function createDeltaPlot(svg: SVGSVGElement): DeltaPlot {
   const frame: Frame = createFrame(svg);
   const x = scaleLinear().domain([0, 1]).range([MARGIN.left, W - MARGIN.right]);
@@ -60,7 +77,7 @@ export function createDeltaPlot(svg: SVGSVGElement): DeltaPlot {
   const marker = frame.over.appendChild(svgEl('circle', { r: '6', class: 'plot-marker nlerp-fill', 'data-plot': 'delta-t' }));
   let lastDomain = Number.NaN;
   let lastFrameKey = '';
-  let paths = pathCache<XY[]>(() => '');
+  let paths = pathCache<Knot[]>(() => '');
   // visibility and the current curve's path are written here alone: remembered, not read back every frame
   const vis = visibility(ownAttr('visibility'));
   const setPath = ownAttr('d');
@@ -74,8 +91,7 @@ export function createDeltaPlot(svg: SVGSVGElement): DeltaPlot {
       if (top !== lastDomain) {
         y.domain([-top, top]);
         lastDomain = top;
-        const gen = line<XY>().x((p) => x(p.x)).y((p) => y(p.y));
-        paths = pathCache<XY[]>((pts) => gen(pts) ?? '');
+        paths = pathCache<Knot[]>((pts) => hermitePath(pts, x, y));
       }
       // Axes, zero line and the family change only with the domain or the language: skip them otherwise.
       const frameKey = `${top}|${d.xTitle}|${d.yTitle}|${d.fx(0.5)}|${d.familyLabel(30)}`;

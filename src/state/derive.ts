@@ -8,7 +8,7 @@ import {
   angleBetween, angularError, circleConstruction, localConstruction, type LocalConstruction, construction, deltaCurve, errorCurve, FAMILY_DEG, isMathError, maxAngleForError,
   maxError, measureOf, nlerpInto, piecewiseNlerpInto, planSubdivision, quatFromAxisAngle, shortestPath, slerpInto,
   SMALL_ANGLE_T_STAR, staircase, subdivide, unitAngle,
-  type CircleConstruction, type Construction, type ConstructionStatus, type Point2, type Quat, type SubdivisionPlan, type XY,
+  type CircleConstruction, type Construction, type ConstructionStatus, type Point2, type Quat, type SubdivisionPlan, type XY, type Knot,
 } from '../math';
 import { correctedPiecewiseInto, pieceCoeff } from '../math/cpiecewise';
 import { MAX_DRAWN_NODES } from '../math/thresholds';
@@ -43,8 +43,8 @@ export interface RotationPose { slerp: Quat; nlerp: Quat; piecewise: Quat; gap: 
 export interface Piecewise { point: number[]; gap: number }
 
 export interface DeltaPlotModel {
-  family: Array<{ omega: number; points: XY[] }>;
-  current: XY[] | null;
+  family: Array<{ omega: number; points: Knot[] }>;
+  current: Knot[] | null;
 }
 
 export interface ErrorPlotModel {
@@ -272,7 +272,7 @@ function memo<A extends unknown[], R>(f: (...args: A) => R): (...args: A) => R {
   };
 }
 
-const familyCurves = memo((): Array<{ omega: number; points: XY[] }> => FAMILY_DEG.map((w) => ({ omega: w, points: deltaCurve(w) })));
+const familyCurves = memo((): Array<{ omega: number; points: Knot[] }> => FAMILY_DEG.map((w) => ({ omega: w, points: deltaCurve(w) })));
 const errorCurveFor = memo((m: State['measure']): XY[] => errorCurve(m));
 const staircaseFor = memo((m: State['measure'], tolPercent: number, method: State['method']): XY[] => staircase(m, tolPercent / 100, method));
 const omegaMaxFor = memo((tolPercent: number): number => maxAngleForError(tolPercent / 100) / RAD);

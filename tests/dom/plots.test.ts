@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { createDeltaPlot } from '../../src/plots/deltaPlot';
 import { createErrorPlot } from '../../src/plots/errorPlot';
 import { deltaCurve, errorCurve, FAMILY_DEG, staircase } from '../../src/math/curves';
-import { delta, maxError, maxErrorAt, planSubdivision } from '../../src/math';
+import { delta, deltaSlopeUnchecked, maxError, maxErrorAt, planSubdivision } from '../../src/math';
 import { H, MARGIN, W } from '../../src/plots/frame';
 
 const RAD = Math.PI / 180;
@@ -38,7 +38,7 @@ describe('plot data', () => {
 
 describe('plots as functions of data', () => {
   const base = {
-    family: FAMILY_DEG.map((w) => ({ omega: w, points: deltaCurve(w, 50) })),
+    family: FAMILY_DEG.map((w) => ({ omega: w, points: deltaCurve(w) })),
     xTitle: 't', yTitle: 'δ', familyLabel: (w: number) => `${w}°`, peakLabel: 'peak', centreLabel: 'centre',
     fx: String, fy: String,
   };
@@ -48,7 +48,7 @@ describe('plots as functions of data', () => {
     const plot = createDeltaPlot(s);
     const w = 120 * RAD;
     const t = 0.25;
-    plot.update({ ...base, current: deltaCurve(120, 50), omegaDeg: 120, t, delta: delta(t, w), tStar: maxErrorAt(w), epsilon: maxError(w) });
+    plot.update({ ...base, current: deltaCurve(120), omegaDeg: 120, t, delta: delta(t, w), tStar: maxErrorAt(w), epsilon: maxError(w) });
     expect(s.querySelectorAll('.curve-family')).toHaveLength(6);
     const marker = s.querySelector('[data-plot="delta-t"]');
     const x0 = MARGIN.left;
@@ -87,27 +87,75 @@ describe('plots as functions of data', () => {
   });
 });
 
-describe('δ(t) sampling follows steep curves (issue 9, bug 12)', () => {
-  it('at Ω = 179.9° the drawn polyline stays within 0.5 px of δ(t), including the rise at t < 0.005', () => {
-    const pts = deltaCurve(179.9);
-    const w = 179.9 * RAD;
-    // the plot's scales: x over the plot width, y over ±max|δ| rounded up (never less than 0.5 here)
-    const pxX = (W - MARGIN.left - MARGIN.right);
-    const pxY = (H - MARGIN.top - MARGIN.bottom) / (2 * 0.5);
+describe('δ(t) is drawn as cubic Béziers through exact knots (issue 9, bug 12; issue 10)', () => {
+  // the drawn curve's points at 41 fractions of each Bézier, each compared with the true curve: the distance
+  // to δ's tangent line there, in pixels (the vertical gap alone would be huge on the near-vertical rise at
+  // t → 0 for Ω → 180°, where a 0.005 px rounding in x moves the curve by pixels vertically)
+  const base = {
+    family: FAMILY_DEG.map((w) => ({ omega: w, points: deltaCurve(w) })),
+    xTitle: 't', yTitle: 'δ', familyLabel: (w: number) => `${w}°`, peakLabel: 'peak', centreLabel: 'centre',
+    fx: String, fy: String,
+  };
+  const worstGap = (omegaDeg: number) => {
+    const s = svg();
+    const plot = createDeltaPlot(s);
+    const w = omegaDeg * RAD;
+    const e = maxError(w);
+    plot.update({ ...base, current: deltaCurve(omegaDeg), omegaDeg, t: 0.25, delta: delta(0.25, w), tStar: maxErrorAt(w), epsilon: e });
+    const d = s.querySelector('path.curve-current')!.getAttribute('d')!;
+    expect(d).toMatch(/^M[^C]+(C[^C]+)+$/);
+    const x0 = MARGIN.left;
+    const sx = W - MARGIN.left - MARGIN.right;
+    // the y scale from what is drawn: the zero line at δ = 0, the peak guide at δ = ε
+    const zero = num(s.querySelector('.zero-line'), 'y1');
+    const sy = (num(s.querySelectorAll('.guide')[1]!, 'y1') - zero) / e;
+    const [m, ...cs] = d.split('C');
+    let p0 = m!.slice(1).split(',').map(Number);
     let worst = 0;
-    for (let i = 0; i < 20000; i++) {
-      const t = (i / 20000) ** 2; // dense near t = 0
-      let j = 1;
-      while (j < pts.length - 1 && pts[j]!.x < t) j++;
-      const a = pts[j - 1]!;
-      const b = pts[j]!;
-      const f = b.x === a.x ? 0 : (t - a.x) / (b.x - a.x);
-      const y = a.y + f * (b.y - a.y);
-      // distance in pixels, measured vertically (an upper bound on the distance to the curve)
-      worst = Math.max(worst, Math.abs(y - delta(t, w)) * pxY);
+    for (const c of cs) {
+      const [ax, ay, bx, by, qx, qy] = c.split(',').map(Number) as [number, number, number, number, number, number];
+      for (let k = 0; k <= 40; k++) {
+        const u = k / 40;
+        const v = 1 - u;
+        const px = v * v * v * p0[0]! + 3 * v * v * u * ax + 3 * v * u * u * bx + u * u * u * qx;
+        const py = v * v * v * p0[1]! + 3 * v * v * u * ay + 3 * v * u * u * by + u * u * u * qy;
+        const t = Math.min(1, Math.max(0, (px - x0) / sx));
+        const slope = (deltaSlopeUnchecked(t, w) * sy) / sx;
+        worst = Math.max(worst, Math.abs(py - (zero + sy * delta(t, w))) / Math.hypot(1, slope));
+      }
+      p0 = [qx, qy];
     }
-    expect(pxX).toBeGreaterThan(0);
-    expect(worst).toBeLessThan(0.5);
+    return { worst, segments: cs.length };
+  };
+
+  it('within 0.05 px of δ(t) at any Ω (0.024 px at worst), including the rise at t < 0.005 for Ω = 179.9°, with far fewer points than chords', () => {
+    for (const omega of [0.5, 30, 90, 120, 150, 170, 179, 179.9]) {
+      const { worst, segments } = worstGap(omega);
+      expect(worst, `Ω = ${omega}°`).toBeLessThan(0.05);
+      // the chords this replaces took 67–245 points for the same 1e-4 bound
+      expect(segments, `Ω = ${omega}°`).toBeLessThanOrEqual(50);
+    }
+  });
+
+  it('the knots hold δ and its slope exactly, the peak and trough among them', () => {
+    for (const omega of [1e-6, 10, 120, 179.9]) {
+      const w = omega * RAD;
+      const k = deltaCurve(omega);
+      expect(k[0]!.x).toBe(0);
+      expect(k[k.length - 1]!.x).toBe(1);
+      for (let i = 1; i < k.length; i++) expect(k[i]!.x).toBeGreaterThan(k[i - 1]!.x);
+      for (const p of k) {
+        expect(p.y).toBe(delta(p.x, w));
+        // the slope: dδ/dt = −1 + (Ω/2)·sec²((t − ½)Ω) / tan(Ω/2), or for tiny Ω its series (Ω/2)²·(12u² − 1)/3, u = t − ½
+        const u = p.x - 0.5;
+        const want = omega < 1 ? ((w / 2) ** 2 * (12 * u * u - 1)) / 3 : -1 + (w / 2) / (Math.cos(u * w) ** 2 * Math.tan(w / 2));
+        expect(Math.abs(p.dy - want), `Ω = ${omega}°, t = ${p.x}`).toBeLessThanOrEqual(1e-12 * Math.max(1, Math.abs(want)) + (omega < 1 ? 1e-9 * Math.abs(want) : 0));
+      }
+      const ts = maxErrorAt(w);
+      const peak = k.find((p) => p.x === ts)!;
+      expect(peak.y).toBe(maxError(w));
+      expect(Math.abs(peak.dy)).toBeLessThan(1e-9);
+    }
   });
 });
 
