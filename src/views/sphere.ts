@@ -130,7 +130,9 @@ export function mountSphere(host: HTMLElement, store: Store, model: ModelSource)
       paint.push([o.material as { color: Color }, token]);
       return o;
     };
-    const globe = painted(new Mesh(new SphereGeometry(1, 64, 48), new MeshPhongMaterial({
+    // 48 × 32 segments: the outline strays under 0.6 px from a circle at 1920 × 1080 (a software renderer's time
+    // goes on triangles: 64 × 48 and 20 × 14 balls held its process at ~90 % of a core during a drag, ~82 % now)
+    const globe = painted(new Mesh(new SphereGeometry(1, 48, 32), new MeshPhongMaterial({
       transparent: true, opacity: 0.22, depthWrite: false, side: FrontSide, shininess: 40,
     })), 'globe');
     scene.add(globe);
@@ -168,7 +170,8 @@ export function mountSphere(host: HTMLElement, store: Store, model: ModelSource)
     const nodes = painted(pointsOf(MAX_DRAWN_NODES, 9), 'piecewise');
     scene.add(arc, chord, rayF, rayM, trailM, trailF, ticksM, ticksF, nodes);
     const ball = (token: SceneToken, r: number) => {
-      const m = painted(new Mesh(new SphereGeometry(r, 20, 14), new MeshBasicMaterial()), token);
+      // 12 × 8: a marker is at most ~15 px across, where more triangles are smaller than a pixel
+      const m = painted(new Mesh(new SphereGeometry(r, 12, 8), new MeshBasicMaterial()), token);
       scene.add(m);
       return m;
     };
