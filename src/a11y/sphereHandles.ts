@@ -15,6 +15,11 @@ export interface SphereHandles {
   element: HTMLElement;
   /** Put the handle of A (sa) or B (sb) at (x, y) px in the stage. */
   place(key: 'sa' | 'sb', x: number, y: number): void;
+  /**
+   * While a pointer drags a point, its values are not rewritten every frame (nothing a screen reader reads
+   * out mid-drag, and work in every frame); `hold(false)` at the release writes them. Keys change them at once.
+   */
+  hold(dragging: boolean): void;
   dispose(): void;
 }
 
@@ -35,6 +40,8 @@ export function mountSphereHandles(host: HTMLElement, store: Store, model: Model
     e.stopPropagation();
     store.set(patch);
   }));
+  let held = false;
+  const placedAt: string[] = ['', ''];
   const render = (m: Model) => {
     const s = m.state;
     const L = s.lang;
@@ -45,8 +52,10 @@ export function mountSphereHandles(host: HTMLElement, store: Store, model: Model
       const name = i === 0 ? 'A' : 'B';
       const p = i === 0 ? s.sa : s.sb;
       setAttr(h, 'aria-label', tr(L, 'a11y.sphereHandle', { name }));
-      setAttr(h, 'aria-valuenow', String(Math.round(lonLat(p).lon * 10) / 10));
-      setAttr(h, 'aria-valuetext', sphereValueText(L, name, p, omega));
+      if (!held) {
+        setAttr(h, 'aria-valuenow', String(Math.round(lonLat(p).lon * 10) / 10));
+        setAttr(h, 'aria-valuetext', sphereValueText(L, name, p, omega));
+      }
       if (!positioned) setText(h, name);
     });
   };
@@ -55,8 +64,14 @@ export function mountSphereHandles(host: HTMLElement, store: Store, model: Model
   return {
     element: box,
     place(key, x, y) {
-      const h = handles[key === 'sa' ? 0 : 1]!;
-      h.style.transform = `translate(${x.toFixed(1)}px, ${y.toFixed(1)}px)`;
+      const i = key === 'sa' ? 0 : 1;
+      const moved = `translate(${x.toFixed(1)}px, ${y.toFixed(1)}px)`;
+      if (placedAt[i] !== moved) { handles[i]!.style.transform = moved; placedAt[i] = moved; }
+    },
+    hold(dragging) {
+      if (held === dragging) return;
+      held = dragging;
+      if (!held) render(model.get());
     },
     dispose() { offs.forEach((o) => o()); box.remove(); },
   };

@@ -402,7 +402,7 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
     }
     for (const n of names) if (!done.has(n)) show(leaders[n], false);
 
-    notice.hidden = ok;
+    if (notice.hidden !== ok) notice.hidden = ok;
     setText(notice, ok ? '' : tr(lang, c.status === 'antipodal' ? 'notice.antipodal' : 'notice.coincident'));
     setAttr(wrap, 'data-status', c.status);
     setAttr(wrap, 'data-step', String(step));
@@ -531,8 +531,8 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
       setAttr(e, 'width', px(side)); setAttr(e, 'height', px(side));
     }
     setAttr(lensFrame, 'data-zoom', String(Math.min(zx, zy)));
-    lensFrame.dataset.zoomAlong = String(zx);
-    lensFrame.dataset.zoomAcross = String(zy);
+    setAttr(lensFrame, 'data-zoom-along', String(zx));
+    setAttr(lensFrame, 'data-zoom-across', String(zy));
     moveCircle(lensSource, mx, my);
     const ll = leaderLine(mx, my, 14, frame);
     if (ll) moveLine(lensLink, ll[0], ll[1], ll[2], ll[3]);

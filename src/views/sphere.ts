@@ -95,7 +95,7 @@ export function mountSphere(host: HTMLElement, store: Store, model: ModelSource)
     for (const [k, p] of [['A', m.state.sa], ['B', m.state.sb], ['E', c.E], ['F', c.F], ['M', c.M], ['K', c.K]] as const) {
       setText(items.get(k)!, p.map((v) => fmt('en', v, 4)).join(', '));
     }
-    wrap.dataset.status = c.status;
+    setAttr(wrap, 'data-status', c.status);
   };
   // the list reveals its points with the figure (and without WebGL it is the figure)
   const revealList = (step: number) => {
@@ -195,6 +195,7 @@ export function mountSphere(host: HTMLElement, store: Store, model: ModelSource)
     const radii = Object.fromEntries(Object.entries(marks).map(([k, m]) => [k, (m.geometry as SphereGeometry).parameters.radius])) as Record<keyof typeof marks, number>;
     // label boxes, measured once per size of type (a layout read per frame would cost the drag its budget)
     const sizes = new Map<string, { w: number; h: number }>();
+    const placedAt = new Map<string, string>(); // each label's transform as last written
     let sizeKey = '';
     const tmp = new Vector3();
     const camDir = new Vector3();
@@ -257,8 +258,9 @@ export function mountSphere(host: HTMLElement, store: Store, model: ModelSource)
       const boxes: Box[] = [];
       for (const [k, mk] of Object.entries(marks) as Array<[keyof typeof marks, Mesh]>) {
         const l = labels[k];
-        if (!mk.visible) { l.hidden = true; setAttr(leaders[k], 'visibility', 'hidden'); continue; }
-        l.hidden = false;
+        // (each write of `hidden` is an attribute change even when the value is the same: compare first)
+        if (!mk.visible) { if (!l.hidden) l.hidden = true; setAttr(leaders[k], 'visibility', 'hidden'); continue; }
+        if (l.hidden) l.hidden = false;
         tmp.copy(mk.position).project(camera);
         const x = ((tmp.x + 1) / 2) * w;
         const y = ((1 - tmp.y) / 2) * h;
@@ -276,7 +278,8 @@ export function mountSphere(host: HTMLElement, store: Store, model: ModelSource)
       reqs.sort((a, b) => order.indexOf(a.id) - order.indexOf(b.id));
       for (const p of placeLabels(reqs, boxes, [], { x: 2, y: 2, w: w - 4, h: h - 4 }, { step: 8 })) {
         const k = p.id as keyof typeof marks;
-        labels[k].style.transform = `translate(${p.box.x.toFixed(1)}px, ${p.box.y.toFixed(1)}px)`;
+        const moved = `translate(${p.box.x.toFixed(1)}px, ${p.box.y.toFixed(1)}px)`;
+        if (placedAt.get(k) !== moved) { labels[k].style.transform = moved; placedAt.set(k, moved); }
         const rq = reqs.find((q) => q.id === k)!;
         const ll = p.leader ? leaderLine(rq.x, rq.y, rq.r, p.box) : null;
         setAttr(leaders[k], 'visibility', ll ? 'visible' : 'hidden');
@@ -325,8 +328,8 @@ export function mountSphere(host: HTMLElement, store: Store, model: ModelSource)
       // onto the sphere: where the ray meets it, or the silhouette point nearest to the ray when it misses
       constrain: ([o, d]) => (projectToSphere(o, d) ?? closestOnSphere(o, d))?.map((v) => Math.round(v * 1e6) / 1e6) ?? null,
       commit: (k, v) => { if (v) store.set({ [k]: v as Vec3 } as Partial<State>); },
-      onStart: () => { view!.controls.enabled = false; },
-      onEnd: () => { view!.controls.enabled = true; },
+      onStart: () => { view!.controls.enabled = false; handles3d?.hold(true); },
+      onEnd: () => { view!.controls.enabled = true; handles3d?.hold(false); },
     }, { capture: true }));
     offs.push(model.subscribe((_, changed) => {
       if (['sphere', 'sphereArc', 'nodes', 'piecewise', 'subdivision', 'lang', 'step'].some((k) => changed.has(k as ModelKey))) view!.request();

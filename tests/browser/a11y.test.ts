@@ -9,7 +9,7 @@ import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import type { Page } from 'playwright-core';
 import { circleConstruction, delta, maxError, maxErrorAt } from '../../src/math';
-import { describeScene, liveFacts, liveSentence } from '../../src/a11y/describe';
+import { describeScene, liveFacts, liveSentence, lonLat } from '../../src/a11y/describe';
 import { derive } from '../../src/state/derive';
 import { DEFAULTS, decodeHash, type State } from '../../src/state/schema';
 import { chromiumAvailable, openPage, SHOTS } from './harness';
@@ -437,6 +437,35 @@ describe.runIf(run)('the keyboard alone', () => {
     await h.focus();
     await page.keyboard.press('ArrowRight');
     await expect.poll(() => h.getAttribute('aria-valuenow')).toBe(Math.round(a + 1).toFixed(1));
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('a sphere handle, too, announces its value when the pointer lets the point go; keys change it at once', async () => {
+    const { page, errors } = await openPage(suite.browser, `${suite.base}#view=sphere&t=0.25`);
+    await page.waitForSelector('.figure-host[data-loaded="sphere"]');
+    await page.waitForTimeout(300);
+    const h = page.locator('[data-handle3d="A"]');
+    const before = await h.getAttribute('aria-valuenow');
+    const sa = () => page.evaluate(() => (window as unknown as { __app: { store: { get(): { sa: number[] } } } }).__app.store.get().sa);
+    const sa0 = await sa();
+    const b = (await h.boundingBox())!;
+    const [x0, y0] = [b.x + b.width / 2, b.y + b.height / 2];
+    await page.mouse.move(x0, y0);
+    await page.mouse.down();
+    for (let k = 1; k <= 4; k++) await page.mouse.move(x0 - 12 * k, y0 + 6 * k, { steps: 2 });
+    // A has moved on the sphere; its slider's value waits for the release
+    await expect.poll(async () => Math.hypot(...(await sa()).map((v, i) => v - sa0[i]!))).toBeGreaterThan(0.05);
+    await page.waitForTimeout(100);
+    expect(await h.getAttribute('aria-valuenow')).toBe(before);
+    await page.mouse.up();
+    const now = await sa();
+    const lon = lonLat(now).lon;
+    await expect.poll(() => h.getAttribute('aria-valuenow')).toBe(String(Math.round(lon * 10) / 10));
+    expect(await h.getAttribute('aria-valuetext')).toContain(`longitude ${lon.toFixed(1)}°`);
+    await h.focus();
+    await page.keyboard.press('ArrowRight');
+    await expect.poll(async () => Number(await h.getAttribute('aria-valuenow'))).toBeCloseTo(lon + 1, 1);
     expect(errors).toEqual([]);
     await page.context().close();
   });
