@@ -26,12 +26,19 @@ export function hermiteAt(a: Knot, b: Knot, u: number): number {
 }
 
 /**
- * How far (in δ) a Hermite segment may stray from the curve, checked at its quarter points, before it is
- * split: 1e-4 is 0.04 px on the plot's 480 × 300 drawing (0.16 px on a slide exported at 4×), the same bound
- * the chords it replaces had. It takes 7 knots up to Ω = 60°, 13 at 120°, 19 at 150° and 45 at 179.9°, where
- * the chords needed 67–245 points: every point is numbers to format and parse, in every frame of a drag.
+ * How far (in δ) a Hermite segment may stray from the curve: 1e-4 is 0.04 px on the plot's 480 × 300 drawing
+ * (0.16 px on a slide exported at 4×), the same bound the chords it replaces had. A segment's error is
+ * largest near its middle (it vanishes with its slope at both ends), so the middle is checked, against 0.9 of
+ * the bound for the segments whose error peaks a little off it. That takes 7 knots up to Ω = 60°, 13 at 120°,
+ * 19 at 150° and 45 at 179.9° (up to 79 closer to 180°), where the chords needed 67–245 points: each point is
+ * numbers to format and parse, in every frame of a drag.
  */
 const DELTA_TOLERANCE = 1e-4;
+const MIDDLE_CHECK = 0.9 * DELTA_TOLERANCE;
+/**
+ * Splits stop 20 halvings below a start interval (t steps of 2.4e-7): only for Ω within ~1e-8° of 180°, whose
+ * rise at t → 0 is narrower still, is δ then missed by more than the bound, and by under 0.02 px as drawn.
+ */
 const MAX_REFINE_DEPTH = 20;
 /** The starting knots: t = ½ (the inflection) is one of them. */
 const START_STEPS = 4;
@@ -39,8 +46,8 @@ const START_STEPS = 4;
 /**
  * δ(t) for t on [0, 1] as Hermite knots: START_STEPS even intervals plus the exact t* and 1 − t* where the
  * maximum and minimum sit (so the drawn peak is the true ε, with slope 0), each interval split at its middle
- * while the segment misses δ by more than DELTA_TOLERANCE at t = ¼, ½ or ¾ of it, so the near-vertical
- * rise at t → 0 for Ω → 180° is followed as closely as the flat middle.
+ * while the segment misses δ there by more than MIDDLE_CHECK, so the near-vertical rise at t → 0 for
+ * Ω → 180° is followed as closely as the flat middle.
  */
 export function deltaCurve(omegaDeg: number): Knot[] {
   const w = omegaDeg * RAD;
@@ -51,11 +58,9 @@ export function deltaCurve(omegaDeg: number): Knot[] {
   starts.push(ts, 1 - ts);
   starts.sort((p, q) => p - q);
   const pts: Knot[] = [knot(starts[0]!)];
-  const at = hermiteAt;
   const refine = (a: Knot, b: Knot, depth: number): void => {
     const m = knot((a.x + b.x) / 2);
-    const off = (u: number) => Math.abs(at(a, b, u) - delta(a.x + u * (b.x - a.x), w));
-    if (depth < MAX_REFINE_DEPTH && (Math.abs(at(a, b, 0.5) - m.y) > DELTA_TOLERANCE || off(0.25) > DELTA_TOLERANCE || off(0.75) > DELTA_TOLERANCE)) {
+    if (depth < MAX_REFINE_DEPTH && Math.abs(hermiteAt(a, b, 0.5) - m.y) > MIDDLE_CHECK) {
       refine(a, m, depth + 1);
       refine(m, b, depth + 1);
     } else {

@@ -130,8 +130,10 @@ export function mountSphere(host: HTMLElement, store: Store, model: ModelSource)
       paint.push([o.material as { color: Color }, token]);
       return o;
     };
-    // 48 × 32 segments: the outline strays under 0.6 px from a circle at 1920 × 1080 (a software renderer's time
-    // goes on triangles: 64 × 48 and 20 × 14 balls held its process at ~90 % of a core during a drag, ~82 % now)
+    // 48 × 32 segments: the outline strays at most 1.3e-3 of the canvas's height from a circle at the default
+    // camera (0.7 px on a 1920 × 1080 projector; 3.7e-3 zoomed fully in), against 6.5e-4 for 64 × 48. A software
+    // renderer's time goes on triangles: with 64 × 48 and 20 × 14 markers its process ran at ~90 % of a core
+    // during a drag, ~82 % now.
     const globe = painted(new Mesh(new SphereGeometry(1, 48, 32), new MeshPhongMaterial({
       transparent: true, opacity: 0.22, depthWrite: false, side: FrontSide, shininess: 40,
     })), 'globe');

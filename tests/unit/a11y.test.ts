@@ -150,7 +150,7 @@ describe('the audio trace plan', () => {
     const eps = maxError(w);
     for (let i = 0; i < 301; i++) {
       const t = i / 300;
-      // the plan interpolates the plotted points; δ between them differs from the chord by < 1e-4
+      // the plan follows the plotted Hermite segments, which stay within 1e-4 of δ between the knots
       const want = pitchOf(delta(t, w), -eps, eps);
       expect(Math.abs(plan.freq[i]! - want) / want).toBeLessThan(2e-3);
       expect(plan.pan[i]).toBeCloseTo(0.9 * (2 * t - 1), 6);

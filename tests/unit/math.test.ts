@@ -5,7 +5,7 @@ import {
   MathError, angleBetween, angularError, circleConstruction, correctedNlerp, delta, lerp, maxAngleForError,
   maxError, maxErrorAt, mid, nlerp, nlerpInto, normalize, piecewiseNlerp, piecewiseNlerpInto, planSubdivision,
   closestOnSphere, projectToCircle, projectToSphere, quatArcAngle, quatFromAxisAngle, quatSlerp, rotationAngle, shortestPath, quatToAxisAngle,
-  slerp, slerpInterpolator, slerpInto, slerpTextbookInto, subdivide, tanMinusX, SMALL_ANGLE_T_STAR,
+  slerp, slerpInterpolator, deltaCurve, hermiteAt, slerpInto, slerpTextbookInto, subdivide, tanMinusX, SMALL_ANGLE_T_STAR,
 } from '../../src/math';
 
 const RUNS = { numRuns: 1000 };
@@ -422,5 +422,29 @@ describe('construction and constrain functions', () => {
     const p = projectToSphere([0.3, 0.2, 4], [0, 0, -1])!;
     expect(Math.abs(len(p) - 1)).toBeLessThan(1e-15);
     expect(p[2]).toBeGreaterThan(0);
+  });
+});
+
+describe('δ(t) as Hermite knots (the plot draws these segments)', () => {
+  it('every segment stays within 1e-4 of δ between its knots, for Ω every 0.1° up to 179.9° and 200 random Ω up to 180° − 1e-6°', () => {
+    const omegas = [...Array.from({ length: 1800 }, (_, i) => i / 10), 179.9,
+      ...fc.sample(fc.double({ min: 0, max: 180 - 1e-6, noNaN: true }), { numRuns: 200, seed: 20261214 })];
+    let worst = 0;
+    for (const om of omegas) {
+      const w = deg(om);
+      const k = deltaCurve(om);
+      expect(k.length).toBeLessThanOrEqual(80);
+      for (let j = 1; j < k.length; j++) {
+        const a = k[j - 1]!;
+        const b = k[j]!;
+        expect(b.x).toBeGreaterThan(a.x);
+        for (let s = 1; s < 32; s++) {
+          const u = s / 32;
+          worst = Math.max(worst, Math.abs(hermiteAt(a, b, u) - delta(a.x + u * (b.x - a.x), w)));
+        }
+      }
+    }
+    expect(worst).toBeLessThan(1e-4);
+    expect(worst).toBeGreaterThan(1e-5); // the bound is used, not far exceeded by wasted knots
   });
 });
