@@ -53,9 +53,17 @@ describe.runIf(run)('speed lab and precision view', () => {
     const ids = await page.$$eval('#lab .lab-table tbody tr', (rs) => rs.map((r) => r.getAttribute('data-method')));
     for (const m of METHODS) expect(ids).toContain(m.id);
     expect(await page.locator('#lab .lab-legend li').count()).toBe(METHODS.length);
-    // timer coarsening never quantises: no two different configurations share an identical median
-    const medians = await page.$$eval('#lab .lab-table tbody tr td:nth-child(2)', (tds) => tds.map((t) => t.textContent));
-    expect(new Set(medians).size).toBeGreaterThan(medians.length * 0.6);
+    // timer coarsening never decides an order: each timed pass lasts at least 6 ms (LAB_RUN.minMs), so a
+    // 0.1 ms timer moves a median by under 2 %, and two configurations can share a median only when they run
+    // at the same speed (their quartile spreads overlap). (This checked that 60 % of the table's rounded
+    // texts differ, which flaked at 21 of 35: methods of one speed read alike at two or three digits.)
+    for (const run of runs) {
+      expect(run.every((r) => Number.isFinite(r.ns) && r.ns > 0 && r.lo <= r.ns && r.ns <= r.hi)).toBe(true);
+      for (const a of run) for (const b of run) {
+        if (a !== b && a.ns === b.ns) expect(a.lo <= b.hi && b.lo <= a.hi, `${a.key} and ${b.key} share a median but not a speed`).toBe(true);
+      }
+      expect(new Set(run.map((r) => r.ns)).size).toBeGreaterThan(run.length / 2);
+    }
     const [download] = await Promise.all([page.waitForEvent('download'), page.click('[data-export="lab-csv"]')]);
     const csv = await (await download.createReadStream()).toArray();
     const text = Buffer.concat(csv).toString('utf8');
