@@ -48,13 +48,13 @@ export interface TraceOptions {
 
 const yOf = (v: number, log: boolean, floor: number): number => (log ? Math.log10(Math.max(v, floor)) : v);
 
+const hasSlope = (p: XY): p is Knot => typeof (p as { dy?: unknown }).dy === 'number';
+
 /**
  * planTrace(points, options): the sound of a curve given as points sorted by x. Pitch runs over the curve's
  * own range (its minimum is the lowest note, its maximum the highest), so the shape can be heard at any Ω.
  * Events: every crossing of `level` strictly inside the curve, the maximum, an interior minimum, and `mark`.
  */
-const hasSlope = (p: XY): p is Knot => typeof (p as { dy?: unknown }).dy === 'number';
-
 export function planTrace(points: ReadonlyArray<XY>, options: TraceOptions = {}): TracePlan {
   const duration = options.duration ?? 3;
   const steps = options.steps ?? 512;

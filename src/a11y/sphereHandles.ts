@@ -8,7 +8,7 @@ import type { Model } from '../state/derive';
 import type { ModelSource } from '../state/model';
 import type { Store } from '../state/store';
 import { tr } from '../i18n';
-import { el, on, setAttr, setText } from '../ui/dom';
+import { el, on, ownTransform, setAttr, setText } from '../ui/dom';
 import { lonLat, spherePointPatch, sphereValueText } from './describe';
 
 export interface SphereHandles {
@@ -41,7 +41,7 @@ export function mountSphereHandles(host: HTMLElement, store: Store, model: Model
     store.set(patch);
   }));
   let held = false;
-  const placedAt: string[] = ['', ''];
+  const place = ownTransform();
   const render = (m: Model) => {
     const s = m.state;
     const L = s.lang;
@@ -64,9 +64,7 @@ export function mountSphereHandles(host: HTMLElement, store: Store, model: Model
   return {
     element: box,
     place(key, x, y) {
-      const i = key === 'sa' ? 0 : 1;
-      const moved = `translate(${x.toFixed(1)}px, ${y.toFixed(1)}px)`;
-      if (placedAt[i] !== moved) { handles[i]!.style.transform = moved; placedAt[i] = moved; }
+      place(handles[key === 'sa' ? 0 : 1]!, `translate(${x.toFixed(1)}px, ${y.toFixed(1)}px)`);
     },
     hold(dragging) {
       if (held === dragging) return;

@@ -21,10 +21,10 @@ export const LANGUAGES: Record<Lang, { name: string; intl: string; decimal: '.' 
 export const withPercent = (lang: Lang, n: string): string => `${n}${LANGUAGES[lang].percentSpace}%`;
 
 
-/** Translate key in lang, filling {name} placeholders from vars (values are inserted as plain text). */
 /** Each message split once into literal text and {placeholder} names: [text, name, text, name, text…]. */
 const compiled = new Map<string, string[]>();
 
+/** Translate key in lang, filling {name} placeholders from vars (values are inserted as plain text). */
 export function tr(lang: Lang, key: MessageKey, vars: Record<string, string | number> = {}): string {
   const s = LOCALES[lang][key] ?? en[key];
   let parts = compiled.get(s);

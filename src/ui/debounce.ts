@@ -1,6 +1,7 @@
 /**
- * A debounce with one timer (no DOM, so the state layer uses it too). Run `fn` once `ms` have passed since the last poke(). One timer, moved on by looking at the time of the
- * last poke when it fires, rather than cleared and set again on every poke: a drag pokes 60 times a second.
+ * A debounce with one timer (no DOM, so the state layer uses it too): run `fn` once `ms` have passed since
+ * the last poke(). The timer is moved on by looking at the time of the last poke when it fires, rather than
+ * cleared and set again on every poke: a drag pokes 60 times a second.
  */
 export function debounced(fn: () => void, ms: number): { poke(): void; cancel(): void } {
   let handle: ReturnType<typeof setTimeout> | undefined;

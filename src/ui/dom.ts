@@ -50,12 +50,18 @@ export function textOf(e: Node): string {
  * never read back from the element (reading a long path string back costs more than the write it saves).
  * Visibility, path data: one writer per attribute, shared by all the view's elements.
  */
-export function ownAttr(name: string): (e: Element, value: string) => void {
-  const last = new WeakMap<Element, string>();
+export const ownAttr = (name: string): ((e: Element, value: string) => void) => remembered((e, v) => e.setAttribute(name, v));
+
+/** The same for an element's inline transform (a handle or a label placed on every frame of a drag). */
+export const ownTransform = (): ((e: HTMLElement, value: string) => void) => remembered<HTMLElement>((e, v) => { e.style.transform = v; });
+
+/** `write`, called only when the value differs from the one last written to that element. */
+function remembered<E extends Element>(write: (e: E, value: string) => void): (e: E, value: string) => void {
+  const last = new WeakMap<E, string>();
   return (e, value) => {
     if (last.get(e) === value) return;
     last.set(e, value);
-    e.setAttribute(name, value);
+    write(e, value);
   };
 }
 
@@ -69,12 +75,6 @@ export function setAttr(e: Element, name: string, value: string): void {
 }
 
 /**
- * Move a point or a segment drawn in SVG. Per frame these write the elements' lengths directly: no number
- * to text and back, and no attribute read to compare (each costs more than the write it would save). The
- * attributes still reflect the values, so a serialised figure is the same. Values are rounded to 0.01 px
- * like px(); a non-finite value draws at 0. Falls back to attributes where the SVG DOM is partial (jsdom).
- */
-/**
  * One SVG length, written only when it changes: a length is stored in single precision, so the rounded value
  * is compared as a float (reading it back is far cheaper than a write, which invalidates the element's
  * style, shape and layout). B's marker and label while A is dragged, O's, the lens's frame: no work.
@@ -83,6 +83,12 @@ function setLength(len: SVGLength, v: number): void {
   const x = num(v);
   if (len.value !== Math.fround(x)) len.value = x;
 }
+/**
+ * Move a point or a segment drawn in SVG. Per frame these write the elements' lengths directly: no number
+ * to text and back, and no attribute read to compare (each costs more than the write it would save). The
+ * attributes still reflect the values, so a serialised figure is the same. Values are rounded to 0.01 px
+ * like px(); a non-finite value draws at 0. Falls back to attributes where the SVG DOM is partial (jsdom).
+ */
 export function moveCircle(c: SVGCircleElement, x: number, y: number): void {
   if (c.cx) { setLength(c.cx.baseVal, x); setLength(c.cy.baseVal, y); } else { c.setAttribute('cx', px(x)); c.setAttribute('cy', px(y)); }
 }
@@ -207,4 +213,3 @@ export function setTextWithSubscripts(e: Element, text: string): void {
     return t;
   }));
 }
-

@@ -14,7 +14,7 @@ import { revealed, type StagePart } from '../state/stage';
 import type { Lang, State } from '../state/schema';
 import type { Store } from '../state/store';
 import { angleText, degs, omegaText, pow10, fmt, tr } from '../i18n';
-import { clientToSvg, el, moveCircle, moveLine, moveRect, moveText, num, on, ownAttr, px, setAttr, setText, svgEl, textOf, visibility } from '../ui/dom';
+import { clientToSvg, el, moveCircle, moveLine, moveRect, moveText, num, on, ownAttr, ownTransform, px, setAttr, setText, svgEl, textOf, visibility } from '../ui/dom';
 import { dragPoints } from '../ui/drag';
 import { leaderLine, markerBox, overlaps, placeLabels, type Box, type LabelRequest } from './placer';
 
@@ -160,7 +160,7 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
 
   const key = (n: 'A' | 'B'): 'a' | 'b' => (n === 'A' ? 'a' : 'b');
   let dragging: 'A' | 'B' | null = null;
-  const placedAt = ['', '']; // each handle's transform, as last written
+  const place = ownTransform(); // each handle's transform, written when it moves
   const said = ['', '']; // what each handle's value text last said
   /** Handle i's value for assistive technology, written when it changed. */
   const speak = (i: number, s: Readonly<State>) => {
@@ -293,8 +293,7 @@ export function mountCircle(host: HTMLElement, store: Store, model: ModelSource)
     }
     handles.forEach((h, i) => {
       const p = i === 0 ? c.A : c.B;
-      const moved = `translate(${px(X(p))}px, ${px(Y(p))}px)`;
-      if (placedAt[i] !== moved) { h.style.transform = moved; placedAt[i] = moved; }
+      place(h, `translate(${px(X(p))}px, ${px(Y(p))}px)`);
       if (dragging !== (i === 0 ? 'A' : 'B')) speak(i, s);
     });
     line(rayA, O, c.A);

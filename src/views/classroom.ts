@@ -3,7 +3,7 @@
  * shortcuts with a help dialog, and "copy link". Every handler only calls store.set (or the browser API).
  */
 import type { State } from '../state/schema';
-import type { Store } from '../state/store';
+import { onKeys, type Store } from '../state/store';
 import { tr, type MessageKey } from '../i18n';
 import { matchingPreset, nudgeOmega, omegaOf, preset, PRESETS, reset, setOmega, shareLink, stepT, toggleLang, togglePlay } from '../state/intents';
 import { fieldNumber, mountNumberField } from './fields';
@@ -153,12 +153,6 @@ export function mountClassroom(toolbar: HTMLElement, presetHost: HTMLElement, st
     matched = m;
     presetButtons.forEach((b, i) => setAttr(b, 'aria-pressed', String(m === PRESETS[i])));
   };
-  // the words follow the language, the view and presenting alone
-  const words = new Set<keyof State>(['lang', 'view', 'presenting']);
-  const update = (s: Readonly<State>, changed: ReadonlySet<keyof State>) => {
-    for (const k of changed) if (words.has(k)) { render(s); return; }
-    pressed(s);
-  };
   const render = (s: Readonly<State>) => {
     const L = s.lang;
     setAttr(presets, 'aria-label', tr(L, 'presets.label'));
@@ -191,6 +185,7 @@ export function mountClassroom(toolbar: HTMLElement, presetHost: HTMLElement, st
     document.documentElement.classList.toggle('presenting', s.presenting);
   };
   render(store.get());
-  offs.push(store.subscribe(update));
+  // the words follow the language, the view and presenting alone
+  offs.push(store.subscribe(onKeys(['lang', 'view', 'presenting'], render)), store.subscribe(pressed));
   return () => { offs.forEach((o) => o()); presets.remove(); resetBtn.remove(); copy.remove(); present.remove(); help.remove(); dialog.remove(); };
 }

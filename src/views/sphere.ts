@@ -16,7 +16,7 @@ import type { ModelSource } from '../state/model';
 import type { State, Vec3 } from '../state/schema';
 import type { Store } from '../state/store';
 import { fmt, tr } from '../i18n';
-import { el, setAttr, setText, svgEl } from '../ui/dom';
+import { el, ownTransform, setAttr, setText, svgEl } from '../ui/dom';
 import { leaderLine, markerBox, placeLabels, type Box, type LabelRequest } from './placer';
 import { dragPoints } from '../ui/drag';
 import { createGlView, makeLabel, type GlView } from './gl';
@@ -197,7 +197,7 @@ export function mountSphere(host: HTMLElement, store: Store, model: ModelSource)
     const radii = Object.fromEntries(Object.entries(marks).map(([k, m]) => [k, (m.geometry as SphereGeometry).parameters.radius])) as Record<keyof typeof marks, number>;
     // label boxes, measured once per size of type (a layout read per frame would cost the drag its budget)
     const sizes = new Map<string, { w: number; h: number }>();
-    const placedAt = new Map<string, string>(); // each label's transform as last written
+    const place = ownTransform(); // each label's transform, written when it moves
     let sizeKey = '';
     const tmp = new Vector3();
     const camDir = new Vector3();
@@ -280,8 +280,7 @@ export function mountSphere(host: HTMLElement, store: Store, model: ModelSource)
       reqs.sort((a, b) => order.indexOf(a.id) - order.indexOf(b.id));
       for (const p of placeLabels(reqs, boxes, [], { x: 2, y: 2, w: w - 4, h: h - 4 }, { step: 8 })) {
         const k = p.id as keyof typeof marks;
-        const moved = `translate(${p.box.x.toFixed(1)}px, ${p.box.y.toFixed(1)}px)`;
-        if (placedAt.get(k) !== moved) { labels[k].style.transform = moved; placedAt.set(k, moved); }
+        place(labels[k], `translate(${p.box.x.toFixed(1)}px, ${p.box.y.toFixed(1)}px)`);
         const rq = reqs.find((q) => q.id === k)!;
         const ll = p.leader ? leaderLine(rq.x, rq.y, rq.r, p.box) : null;
         setAttr(leaders[k], 'visibility', ll ? 'visible' : 'hidden');
